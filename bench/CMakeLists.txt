@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+file(GLOB ORIS_BENCH_SOURCES CONFIGURE_DEPENDS *.cpp)
+if(NOT ORIS_BENCH_SOURCES)
+  return()
+endif()
+add_executable(oris_bench ${ORIS_BENCH_SOURCES})
+target_link_libraries(oris_bench PRIVATE oris_importer oris_gltf benchmark::benchmark_main)

@@ -1,0 +1,20 @@
+# oris_importer: the offline importer (Eigen). Formats, rigs, annotation, synthesis, the solver.
+file(GLOB ORIS_IMPORTER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+add_library(oris_importer STATIC ${ORIS_IMPORTER_SOURCES})
+target_include_directories(oris_importer PUBLIC include)
+target_link_libraries(oris_importer PUBLIC Eigen3::Eigen oris_runtime PRIVATE oris_gltf nlohmann_json::nlohmann_json)
+
+# oris_render: headless OpenGL rendering through OSMesa (no window, no display).
+file(GLOB ORIS_RENDER_SOURCES CONFIGURE_DEPENDS render/src/*.cpp)
+add_library(oris_render STATIC ${ORIS_RENDER_SOURCES})
+target_include_directories(oris_render PUBLIC render/include PRIVATE ${OSMESA_INCLUDE_DIR} ${STB_INCLUDE_DIR})
+target_link_libraries(oris_render PUBLIC Eigen3::Eigen PRIVATE ${OSMESA_LIBRARY})
+
+# oris: the command line (spec/cli.md).
+add_library(oris_cli_args STATIC cli/arg_parser.cpp)
+target_include_directories(oris_cli_args PUBLIC cli)
+file(GLOB ORIS_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
+list(REMOVE_ITEM ORIS_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/arg_parser.cpp)
+add_executable(oris ${ORIS_CLI_SOURCES})
+target_link_libraries(oris PRIVATE oris_cli_args oris_importer oris_render oris_gltf nlohmann_json::nlohmann_json)
+target_compile_definitions(oris PRIVATE ORIS_VERSION="${PROJECT_VERSION}")

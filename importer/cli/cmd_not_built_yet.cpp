@@ -1,0 +1,50 @@
+// Subcommands of spec/cli.md that later issues build. Each says so and exits 2.
+#include "commands.h"
+
+namespace oris::cli {
+
+int run_rig_creature(int argc, char** argv) {
+  return not_built(argc, argv, "oris rig creature", "oris rig creature RIG.glb --preset wide-mouth --out CREATURE.glb",
+                   "issue 7 (retargeting)");
+}
+int run_synth(int argc, char** argv) {
+  return not_built(argc, argv, "oris synth",
+                   "oris synth --rig R.rig.json --weights W.csv --out DIR [--noise-px S] [--dropout P] [--seed N] "
+                   "[--cameras FILE.json]",
+                   "issue 3 (synthetic captures)");
+}
+int run_eval(int argc, char** argv) {
+  return not_built(argc, argv, "oris eval",
+                   "oris eval --rig R.rig.json --truth T.pc2 --solved S.pc2 [--out METRICS.json] [--plot ERR.png]",
+                   "issue 3 (error metrics)");
+}
+int run_solve(int argc, char** argv) {
+  return not_built(argc, argv, "oris solve",
+                   "oris solve --rig R.rig.json --capture C.json --out OUT.glb [--pc2 OUT.pc2] [--weights-csv W.csv] "
+                   "[--frames A-B] [--no-contours] [--fixed-contours] [--no-correctives] [--exclude-shapes A,B,...] "
+                   "[--report REPORT.json] [--threads N]",
+                   "issue 4 (the solver)");
+}
+int run_merge(int argc, char** argv) {
+  return not_built(argc, argv, "oris merge", "oris merge CHUNK.glb... --out SHOT.glb", "issue 4 (the solver)");
+}
+int run_retarget(int argc, char** argv) {
+  return not_built(argc, argv, "oris retarget",
+                   "oris retarget --clip ACTOR.glb --creature CREATURE.glb --out OUT.glb [--lip-threshold D]",
+                   "issue 7 (retargeting)");
+}
+int run_bake(int argc, char** argv) {
+  return not_built(argc, argv, "oris bake",
+                   "oris bake CLIP.glb --node actor|creature --pc2 OUT.pc2 [--no-correctives] [--overrides O.json]",
+                   "issue 6 (the runtime library)");
+}
+int run_render(int argc, char** argv) {
+  return not_built(argc, argv, "oris render",
+                   "oris render CLIP.glb --frame N --out IMG.png [--node ...] [--camera ...] [--size WxH]",
+                   "issue 5 (the performance clip)");
+}
+int run_inspect(int argc, char** argv) {
+  return not_built(argc, argv, "oris inspect", "oris inspect CLIP.glb", "issue 5 (the performance clip)");
+}
+
+}  // namespace oris::cli

@@ -1,0 +1,1 @@
+# Sample applications. The viewer arrives with issue 8.

@@ -1,0 +1,41 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where the shared data is: $ORIS_DATA_DIR at test time, else this default.
+set(ORIS_TEST_ENV "ORIS_DEFAULT_DATA_DIR=${ORIS_DATA_DIR}" "ORIS_BUILD_DATA_DIR=${CMAKE_BINARY_DIR}/data"
+    "ORIS_EXE=$<TARGET_FILE:oris>")
+
+# Unit tests: the embedded procedural rig and small inputs; no shared data needed.
+file(GLOB ORIS_UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
+add_executable(oris_unit_tests ${ORIS_UNIT_TEST_SOURCES})
+target_include_directories(oris_unit_tests PRIVATE support)
+target_link_libraries(oris_unit_tests PRIVATE oris_cli_args oris_importer oris_render oris_gltf nlohmann_json::nlohmann_json
+                      GTest::gtest GTest::gtest_main GTest::gmock)
+target_compile_definitions(oris_unit_tests PRIVATE ORIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(oris_unit_tests PROPERTIES ENVIRONMENT "${ORIS_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+
+# Shared-data fixture: unpacks ICT-FaceKit into the build tree (never the source tree), then builds its
+# glTF rig and rig description with the `oris` command itself.
+add_test(NAME data.unpack_ict
+         COMMAND ${CMAKE_COMMAND} -DDATA_DIR=${ORIS_DATA_DIR} -DOUT_DIR=${CMAKE_BINARY_DIR}/data
+                 -P ${PROJECT_SOURCE_DIR}/cmake/unpack_ict.cmake)
+set_tests_properties(data.unpack_ict PROPERTIES FIXTURES_SETUP ict_unpacked)
+
+# Data tests: ICT-FaceKit and facecap from ../shared/data. Skipped (and saying so) without the data,
+# failed instead when ORIS_REQUIRE_DATA=1.
+file(GLOB ORIS_DATA_TEST_SOURCES CONFIGURE_DEPENDS data/*.cpp)
+if(ORIS_DATA_TEST_SOURCES)
+  add_executable(oris_data_tests ${ORIS_DATA_TEST_SOURCES})
+  target_include_directories(oris_data_tests PRIVATE support)
+  target_link_libraries(oris_data_tests PRIVATE oris_importer oris_render oris_gltf nlohmann_json::nlohmann_json
+                        GTest::gtest GTest::gtest_main)
+  target_compile_definitions(oris_data_tests PRIVATE ORIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(oris_data_tests PROPERTIES ENVIRONMENT "${ORIS_TEST_ENV}" FIXTURES_REQUIRED "ict_rig"
+                       DISCOVERY_TIMEOUT 60)
+endif()
+
+# Command-line tests, one file per area.
+file(GLOB ORIS_CLI_TEST_FILES CONFIGURE_DEPENDS cmake/*.cmake)
+foreach(f ${ORIS_CLI_TEST_FILES})
+  include(${f})
+endforeach()
