@@ -30,7 +30,7 @@ if(ORIS_DATA_TEST_SOURCES)
   target_link_libraries(oris_data_tests PRIVATE oris_importer oris_render oris_gltf nlohmann_json::nlohmann_json
                         GTest::gtest GTest::gtest_main)
   target_compile_definitions(oris_data_tests PRIVATE ORIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(oris_data_tests PROPERTIES ENVIRONMENT "${ORIS_TEST_ENV}" FIXTURES_REQUIRED "ict_rig"
+  gtest_discover_tests(oris_data_tests PROPERTIES ENVIRONMENT "${ORIS_TEST_ENV}" FIXTURES_REQUIRED "ict_unpacked;ict_rig;ict_annotated"
                        DISCOVERY_TIMEOUT 60)
 endif()
 
