@@ -1,9 +1,63 @@
+// `oris demo [--out DIR]`: the whole pipeline that exists so far, on the built-in procedural rig,
+// run through the same subcommands a user would call, then a list of where everything is.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "arg_parser.h"
 #include "commands.h"
 
 namespace oris::cli {
 
+namespace fs = std::filesystem;
+
+namespace {
+
+// Runs one subcommand in-process with `args` (args[0] is its name), as `oris` would.
+int run_step(const char* title, int (*command)(int, char**), std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::printf("== %s\n", title);
+  std::fflush(stdout);
+  const auto start = std::chrono::steady_clock::now();
+  const int rc = command(static_cast<int>(args.size()), argv.data());
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("   (%.2f s)\n", s);
+  return rc;
+}
+
+}  // namespace
+
 int run_demo(int argc, char** argv) {
-  return not_built(argc, argv, "oris demo", "oris demo", "issue 2 (in progress)");
+  ArgParser args("oris demo", "Runs everything oris can do so far on the built-in procedural face rig.");
+  args.option("out", "DIR", "where to write the results", false, "oris-demo");
+  if (!args.parse(argc, argv)) return 0;
+  const fs::path out = args.get("out");
+  fs::create_directories(out);
+  const std::string glb = (out / "procedural.glb").string();
+  const std::string rig = (out / "procedural.rig.json").string();
+  const std::string front = (out / "procedural-annotation.png").string();
+  const std::string mouth = (out / "procedural-annotation-mouth.png").string();
+
+  if (int rc = run_step("build the procedural face rig", run_rig_procedural, {"procedural", "--out", glb})) return rc;
+  if (int rc = run_step("annotate it", run_rig_annotate, {"annotate", glb, "--preset", "procedural", "--out", rig}))
+    return rc;
+  if (int rc = run_step("render the annotation", run_rig_preview, {"preview", rig, "--out", front, "--view", "front"}))
+    return rc;
+  if (int rc = run_step("render the mouth contours", run_rig_preview, {"preview", rig, "--out", mouth, "--view", "mouth"}))
+    return rc;
+
+  std::printf("\nDone. In %s:\n", out.string().c_str());
+  std::printf("  %-34s the procedural face rig (glTF 2.0, morph targets)\n", "procedural.glb");
+  std::printf("  %-34s its rig description (markers, contours, corneas, border)\n", "procedural.rig.json");
+  std::printf("  %-34s the annotation, front view\n", "procedural-annotation.png");
+  std::printf("  %-34s the lip candidate contours\n", "procedural-annotation-mouth.png");
+  std::printf("\nNot built yet: synth (issue 3), solve (issue 4), clip export (issue 5), runtime playback (issue 6),\n"
+              "retargeting (issue 7), viewer (issue 8).\n");
+  return 0;
 }
 
 }  // namespace oris::cli
