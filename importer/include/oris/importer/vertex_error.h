@@ -1,0 +1,43 @@
+// Vertex error of a solved performance against ground truth, per region and per frame, in millimetres
+// (`oris eval`). Both caches are PC2 point caches, so positions are in metres.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "oris/importer/point_cache.h"
+
+namespace oris {
+
+// Summary statistics of a set of per-vertex errors, mm.
+struct ErrorStats {
+  double mean_mm = 0.0;
+  double p99_mm = 0.0;  // 99th percentile (nearest rank)
+  double max_mm = 0.0;
+};
+
+struct RegionError {
+  std::string region;
+  int vertex_count = 0;
+  ErrorStats overall;             // over every vertex of the region on every frame
+  int worst_vertex = -1;          // rig vertex index where overall.max_mm happens
+  int worst_frame = 0;            // capture frame number where it happens
+  std::vector<ErrorStats> frames;  // one per sample of the caches
+};
+
+struct VertexErrorReport {
+  std::vector<int> frames;  // capture frame number of each sample
+  std::vector<RegionError> regions;
+};
+
+// Compares `solved` to `truth` (same point and sample counts, else InputError naming the files) over
+// each region (vertex index lists; an index outside the caches is an InputError naming the region).
+VertexErrorReport measure_vertex_error(const PointCache& truth, const PointCache& solved,
+                                       const std::map<std::string, std::vector<int>>& regions,
+                                       const std::string& truth_file = "truth", const std::string& solved_file = "solved");
+
+// Nearest-rank percentile (0 < q <= 1) of `values` (reordered in place); 0 when empty.
+double percentile_in_place(std::vector<double>& values, double q);
+
+}  // namespace oris
