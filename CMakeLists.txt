@@ -14,6 +14,8 @@ option(ORIS_BUILD_BENCHMARKS "Build oris_bench (Google Benchmark)" ON)
 set(ORIS_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Shared data (ICT-FaceKit, facecap); tests read ORIS_DATA_DIR from the environment first")
 
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports false -Wrestrict positives on "literal" + std::string at -O2 (GCC bug 105651).
+add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(ORIS_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -1,0 +1,358 @@
+// Reading, checking and writing `oris.capture` and `oris.cameras` (spec/formats.md).
+#include "oris/importer/capture_io.h"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <set>
+
+#include "json_fields.h"
+#include "oris/importer/atomic_file.h"
+#include "oris/importer/input_error.h"
+
+namespace oris {
+
+namespace {
+
+using json::element_path;
+using json::JsonField;
+using json::member_path;
+
+constexpr const char* kCaptureFormat = "oris.capture";
+constexpr const char* kCamerasFormat = "oris.cameras";
+constexpr int kVersion = 1;
+
+std::string frame_path(size_t f) {
+  return element_path("frames", f);
+}
+std::string curve_path(size_t f, size_t c) {
+  return element_path(member_path(frame_path(f), "curves"), c);
+}
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// ---- Parsing (types) ----
+
+Camera parse_camera(const JsonField& f) {
+  Camera camera;
+  camera.name = f.required("name").as_nonempty_string();
+  camera.width = f.required("width").as_int();
+  camera.height = f.required("height").as_int();
+  const JsonField projection = f.required("projection");
+  projection.expect_array_size(3);
+  for (size_t r = 0; r < 3; ++r) {
+    const auto row = projection.element(r).as_double_array<4>();
+    for (size_t c = 0; c < 4; ++c)
+      camera.projection(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = row[c];
+  }
+  return camera;
+}
+
+std::vector<Camera> parse_camera_list(const JsonField& root) {
+  const JsonField cameras = root.required("cameras");
+  std::vector<Camera> out;
+  for (size_t i = 0; i < cameras.array_size(); ++i) out.push_back(parse_camera(cameras.element(i)));
+  return out;
+}
+
+Eigen::Vector2d parse_pixel(const JsonField& f) {
+  const auto p = f.as_double_array<2>();
+  return {p[0], p[1]};
+}
+
+CaptureFrame parse_frame(const JsonField& f) {
+  CaptureFrame frame;
+  frame.frame = f.required("frame").as_int();
+  if (auto markers = f.optional("markers")) {
+    for (const std::string& camera : markers->keys()) {
+      const JsonField on_camera = markers->required(camera);
+      auto& out = frame.markers[camera];
+      for (const std::string& name : on_camera.keys()) out[name] = parse_pixel(on_camera.required(name));
+    }
+  }
+  if (auto bundles = f.optional("bundles")) {
+    for (const std::string& name : bundles->keys()) {
+      const auto p = bundles->required(name).as_double_array<3>();
+      frame.bundles[name] = Eigen::Vector3d(p[0], p[1], p[2]);
+    }
+  }
+  if (auto curves = f.optional("curves")) {
+    for (size_t c = 0; c < curves->array_size(); ++c) {
+      const JsonField cf = curves->element(c);
+      CurveTrack curve;
+      curve.camera = cf.required("camera").as_string();
+      curve.contour = cf.required("contour").as_string();
+      curve.span = cf.required("span").as_double_array<2>();
+      const JsonField points = cf.required("points");
+      for (size_t k = 0; k < points.array_size(); ++k) curve.points.push_back(parse_pixel(points.element(k)));
+      frame.curves.push_back(std::move(curve));
+    }
+  }
+  return frame;
+}
+
+// ---- Checks ----
+
+void check_camera_list(const std::vector<Camera>& cameras, const std::string& file) {
+  std::map<std::string, size_t> seen;
+  for (size_t i = 0; i < cameras.size(); ++i) {
+    const Camera& c = cameras[i];
+    const std::string path = element_path("cameras", i);
+    if (c.name.empty()) throw InputError(file, member_path(path, "name"), "expected a non-empty camera name");
+    if (auto [it, inserted] = seen.emplace(c.name, i); !inserted)
+      throw InputError(
+          file, member_path(path, "name"),
+          "expected unique camera names, \"" + c.name + "\" is also cameras[" + std::to_string(it->second) + "]");
+    if (c.width <= 0)
+      throw InputError(file, member_path(path, "width"), "expected a width > 0 pixels, got " + std::to_string(c.width));
+    if (c.height <= 0)
+      throw InputError(file, member_path(path, "height"),
+                       "expected a height > 0 pixels, got " + std::to_string(c.height));
+    if (!c.projection.allFinite())
+      throw InputError(file, member_path(path, "projection"), "expected a finite 3x4 projection");
+    const Eigen::Matrix3d left = c.projection.leftCols<3>();
+    if (!(std::abs(left.determinant()) > 0.0))
+      throw InputError(file, member_path(path, "projection"), "expected a projection whose left 3x3 is invertible");
+  }
+}
+
+std::string known_cameras(const Capture& capture) {
+  std::string s;
+  for (const Camera& c : capture.cameras) s += (s.empty() ? "" : ", ") + c.name;
+  return s.empty() ? "(none)" : s;
+}
+
+void check_known_camera(const Capture& capture, const std::string& camera, const std::string& file,
+                        const std::string& path) {
+  if (capture.find_camera(camera) < 0)
+    throw InputError(
+        file, path,
+        "expected one of the capture's cameras (" + known_cameras(capture) + "), unknown camera \"" + camera + "\"");
+}
+
+void check_pixel(const Eigen::Vector2d& p, const std::string& file, const std::string& path) {
+  if (!p.allFinite()) throw InputError(file, path, "expected a finite pixel position [u, v]");
+}
+
+void check_curve(const Capture& capture, const CurveTrack& curve, const std::string& file, const std::string& path) {
+  check_known_camera(capture, curve.camera, file, member_path(path, "camera"));
+  if (std::none_of(kContourNames.begin(), kContourNames.end(), [&](const char* c) { return curve.contour == c; })) {
+    std::string names;
+    for (const char* c : kContourNames) names += (names.empty() ? "" : ", ") + std::string(c);
+    throw InputError(file, member_path(path, "contour"),
+                     "expected one of " + names + ", unknown contour \"" + curve.contour + "\"");
+  }
+  const auto [s0, s1] = curve.span;
+  if (!std::isfinite(s0) || !std::isfinite(s1) || s0 < 0.0 || s1 > 1.0 || !(s0 < s1))
+    throw InputError(file, member_path(path, "span"),
+                     "expected a span [s0, s1] with 0 <= s0 < s1 <= 1, got [" + fmt(s0) + ", " + fmt(s1) + "]");
+  if (curve.points.size() < 2)
+    throw InputError(file, member_path(path, "points"),
+                     "expected at least 2 points, got " + std::to_string(curve.points.size()));
+  for (size_t k = 0; k < curve.points.size(); ++k)
+    check_pixel(curve.points[k], file, element_path(member_path(path, "points"), k));
+}
+
+// ---- Writing ----
+
+nlohmann::ordered_json camera_json(const Camera& c) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  j["name"] = c.name;
+  j["width"] = c.width;
+  j["height"] = c.height;
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (int r = 0; r < 3; ++r)
+    rows.push_back({c.projection(r, 0), c.projection(r, 1), c.projection(r, 2), c.projection(r, 3)});
+  j["projection"] = rows;
+  return j;
+}
+
+nlohmann::ordered_json cameras_json(const std::vector<Camera>& cameras) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  for (const Camera& c : cameras) j.push_back(camera_json(c));
+  return j;
+}
+
+// Renames the file in an InputError thrown while checking a value about to be written.
+template <typename Format>
+std::string format_for(const std::string& path, Format format) {
+  try {
+    return format();
+  } catch (const InputError& e) {
+    throw InputError(path, e.path(), e.expected());
+  }
+}
+
+constexpr const char* kWrittenValue = "(value being written)";
+
+}  // namespace
+
+void validate_capture(const Capture& capture, const std::string& file) {
+  if (!std::isfinite(capture.fps) || capture.fps <= 0.0)
+    throw InputError(file, "fps", "expected frames per second > 0, got " + fmt(capture.fps));
+  if (capture.frame_count <= 0)
+    throw InputError(file, "frame_count", "expected a frame count > 0, got " + std::to_string(capture.frame_count));
+  check_camera_list(capture.cameras, file);
+
+  const std::int64_t first = capture.first_frame;
+  const std::int64_t last = first + capture.frame_count - 1;
+  if (capture.frames.size() > static_cast<size_t>(capture.frame_count))
+    throw InputError(file, "frame_count",
+                     "expected at least the " + std::to_string(capture.frames.size()) + " frames listed, got " +
+                         std::to_string(capture.frame_count));
+  for (size_t f = 0; f < capture.frames.size(); ++f) {
+    const CaptureFrame& frame = capture.frames[f];
+    const std::string path = frame_path(f);
+    if (frame.frame < first || frame.frame > last)
+      throw InputError(file, member_path(path, "frame"),
+                       "expected a frame number in [first_frame, first_frame + frame_count - 1] = [" +
+                           std::to_string(first) + ", " + std::to_string(last) + "], got " +
+                           std::to_string(frame.frame));
+    if (f > 0 && frame.frame <= capture.frames[f - 1].frame)
+      throw InputError(file, member_path(path, "frame"),
+                       "expected frames in strictly increasing order: frame " + std::to_string(frame.frame) +
+                           (frame.frame == capture.frames[f - 1].frame ? " repeats" : " comes after") + " frame " +
+                           std::to_string(capture.frames[f - 1].frame));
+    const std::string markers_path = member_path(path, "markers");
+    for (const auto& [camera, markers] : frame.markers) {
+      const std::string camera_path = member_path(markers_path, camera);
+      check_known_camera(capture, camera, file, camera_path);
+      for (const auto& [name, pixel] : markers) {
+        if (name.empty()) throw InputError(file, camera_path, "expected non-empty marker names");
+        check_pixel(pixel, file, member_path(camera_path, name));
+      }
+    }
+    for (const auto& [name, position] : frame.bundles) {
+      if (name.empty()) throw InputError(file, member_path(path, "bundles"), "expected non-empty marker names");
+      if (!position.allFinite())
+        throw InputError(file, member_path(member_path(path, "bundles"), name),
+                         "expected a finite rig-space point [x, y, z]");
+    }
+    for (size_t c = 0; c < frame.curves.size(); ++c) check_curve(capture, frame.curves[c], file, curve_path(f, c));
+  }
+}
+
+Capture parse_capture(const std::string& json_text, const std::string& path_for_errors) {
+  const nlohmann::json doc = json::parse_json(json_text, path_for_errors);
+  const JsonField root(doc, path_for_errors, "");
+  json::check_header(root, kCaptureFormat, kVersion);
+  Capture capture;
+  capture.fps = root.required("fps").as_double();
+  capture.first_frame = root.required("first_frame").as_int();
+  capture.frame_count = root.required("frame_count").as_int();
+  capture.cameras = parse_camera_list(root);
+  const JsonField frames = root.required("frames");
+  capture.frames.reserve(frames.array_size());
+  for (size_t f = 0; f < frames.array_size(); ++f) capture.frames.push_back(parse_frame(frames.element(f)));
+  validate_capture(capture, path_for_errors);
+  return capture;
+}
+
+Capture read_capture(const std::string& path) {
+  return parse_capture(read_file(path), path);
+}
+
+void validate_capture_against_rig(const Capture& capture, const RigDescription& desc, const std::string& file) {
+  std::set<std::string> markers;
+  for (const MarkerPoint& m : desc.markers) markers.insert(m.name);
+  auto check_marker = [&](const std::string& name, const std::string& path) {
+    if (!markers.count(name))
+      throw InputError(file, path,
+                       "expected a marker of the rig description (" + std::to_string(markers.size()) +
+                           " markers), unknown marker \"" + name + "\"");
+  };
+  for (size_t f = 0; f < capture.frames.size(); ++f) {
+    const CaptureFrame& frame = capture.frames[f];
+    for (const auto& [camera, on_camera] : frame.markers)
+      for (const auto& [name, pixel] : on_camera)
+        check_marker(name, member_path(member_path(member_path(frame_path(f), "markers"), camera), name));
+    for (const auto& [name, position] : frame.bundles)
+      check_marker(name, member_path(member_path(frame_path(f), "bundles"), name));
+    for (size_t c = 0; c < frame.curves.size(); ++c) {
+      const std::string& contour = frame.curves[c].contour;
+      if (!desc.contours.count(contour))
+        throw InputError(file, member_path(curve_path(f, c), "contour"),
+                         "expected a contour the rig description has, unknown contour \"" + contour + "\" in this rig");
+    }
+  }
+}
+
+std::string format_capture(const Capture& capture) {
+  validate_capture(capture, kWrittenValue);
+  nlohmann::ordered_json doc = json::document_header(kCaptureFormat, kVersion);
+  doc["fps"] = capture.fps;
+  doc["first_frame"] = capture.first_frame;
+  doc["frame_count"] = capture.frame_count;
+  doc["cameras"] = cameras_json(capture.cameras);
+  nlohmann::ordered_json frames = nlohmann::ordered_json::array();
+  for (const CaptureFrame& frame : capture.frames) {
+    nlohmann::ordered_json jf = nlohmann::ordered_json::object();
+    jf["frame"] = frame.frame;
+    nlohmann::ordered_json markers = nlohmann::ordered_json::object();
+    for (const auto& [camera, on_camera] : frame.markers) {
+      nlohmann::ordered_json jc = nlohmann::ordered_json::object();
+      for (const auto& [name, p] : on_camera) jc[name] = {p.x(), p.y()};
+      markers[camera] = jc;
+    }
+    jf["markers"] = markers;
+    nlohmann::ordered_json bundles = nlohmann::ordered_json::object();
+    for (const auto& [name, p] : frame.bundles) bundles[name] = {p.x(), p.y(), p.z()};
+    jf["bundles"] = bundles;
+    nlohmann::ordered_json curves = nlohmann::ordered_json::array();
+    for (const CurveTrack& curve : frame.curves) {
+      nlohmann::ordered_json jc = nlohmann::ordered_json::object();
+      jc["camera"] = curve.camera;
+      jc["contour"] = curve.contour;
+      jc["span"] = curve.span;
+      nlohmann::ordered_json points = nlohmann::ordered_json::array();
+      for (const Eigen::Vector2d& p : curve.points) points.push_back({p.x(), p.y()});
+      jc["points"] = points;
+      curves.push_back(jc);
+    }
+    jf["curves"] = curves;
+    frames.push_back(jf);
+  }
+  doc["frames"] = frames;
+  return json::format_json(doc);
+}
+
+void write_capture(const Capture& capture, const std::string& path) {
+  write_file_atomically(path, format_for(path, [&] { return format_capture(capture); }));
+}
+
+void validate_cameras(const std::vector<Camera>& cameras, const std::string& file) {
+  if (cameras.empty()) throw InputError(file, "cameras", "expected at least 1 camera");
+  check_camera_list(cameras, file);
+}
+
+std::vector<Camera> parse_cameras(const std::string& json_text, const std::string& path_for_errors) {
+  const nlohmann::json doc = json::parse_json(json_text, path_for_errors);
+  const JsonField root(doc, path_for_errors, "");
+  json::check_header(root, kCamerasFormat, kVersion);
+  std::vector<Camera> cameras = parse_camera_list(root);
+  validate_cameras(cameras, path_for_errors);
+  return cameras;
+}
+
+std::vector<Camera> read_cameras(const std::string& path) {
+  return parse_cameras(read_file(path), path);
+}
+
+std::string format_cameras(const std::vector<Camera>& cameras) {
+  validate_cameras(cameras, kWrittenValue);
+  nlohmann::ordered_json doc = json::document_header(kCamerasFormat, kVersion);
+  doc["cameras"] = cameras_json(cameras);
+  return json::format_json(doc);
+}
+
+void write_cameras(const std::vector<Camera>& cameras, const std::string& path) {
+  write_file_atomically(path, format_for(path, [&] { return format_cameras(cameras); }));
+}
+
+}  // namespace oris
