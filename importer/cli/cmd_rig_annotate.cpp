@@ -6,6 +6,7 @@
 #include "arg_parser.h"
 #include "commands.h"
 #include "oris/importer/ict_annotation.h"
+#include "oris/importer/input_error.h"
 #include "oris/importer/procedural_face.h"
 #include "oris/importer/rig_description_io.h"
 #include "oris/importer/rig_io.h"
@@ -27,7 +28,12 @@ int run_rig_annotate(int argc, char** argv) {
     throw UsageError("oris rig annotate: --preset expects ict or procedural, got '" + preset + "'");
 
   const BlendshapeRig rig = load_rig_gltf(rig_path, args.get("mesh-name"));
-  RigDescription desc = preset == "ict" ? annotate_ict(rig) : annotate_procedural(rig);
+  RigDescription desc;
+  try {
+    desc = preset == "ict" ? annotate_ict(rig) : annotate_procedural(rig);
+  } catch (const InputError& e) {  // the presets know the rig, not its file: name it here
+    throw InputError(rig_path, e.path(), e.expected());
+  }
 
   // The mesh path is stored relative to the description's folder (formats.md).
   const fs::path out_dir = fs::absolute(out).parent_path();
