@@ -8,7 +8,7 @@ target_link_libraries(oris_importer PUBLIC Eigen3::Eigen oris_runtime PRIVATE or
 file(GLOB ORIS_RENDER_SOURCES CONFIGURE_DEPENDS render/src/*.cpp)
 add_library(oris_render STATIC ${ORIS_RENDER_SOURCES})
 target_include_directories(oris_render PUBLIC render/include PRIVATE ${OSMESA_INCLUDE_DIR} ${STB_INCLUDE_DIR})
-target_link_libraries(oris_render PUBLIC Eigen3::Eigen PRIVATE ${OSMESA_LIBRARY})
+target_link_libraries(oris_render PUBLIC Eigen3::Eigen PRIVATE oris_importer ${OSMESA_LIBRARY})
 
 # oris: the command line (spec/cli.md).
 add_library(oris_cli_args STATIC cli/arg_parser.cpp)
@@ -18,3 +18,10 @@ list(REMOVE_ITEM ORIS_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/arg_parser.cpp
 add_executable(oris ${ORIS_CLI_SOURCES})
 target_link_libraries(oris PRIVATE oris_cli_args oris_importer oris_render oris_gltf nlohmann_json::nlohmann_json)
 target_compile_definitions(oris PRIVATE ORIS_VERSION="${PROJECT_VERSION}")
+
+# oris_synth: synthetic captures with ground truth, rendered through virtual helmet cameras.
+file(GLOB ORIS_SYNTH_SOURCES CONFIGURE_DEPENDS synth/src/*.cpp)
+add_library(oris_synth STATIC ${ORIS_SYNTH_SOURCES})
+target_include_directories(oris_synth PUBLIC synth/include)
+target_link_libraries(oris_synth PUBLIC oris_importer oris_render)
+target_link_libraries(oris PRIVATE oris_synth)

@@ -5,21 +5,27 @@ include(GoogleTest)
 set(ORIS_TEST_ENV "ORIS_DEFAULT_DATA_DIR=${ORIS_DATA_DIR}" "ORIS_BUILD_DATA_DIR=${CMAKE_BINARY_DIR}/data"
     "ORIS_EXE=$<TARGET_FILE:oris>")
 
+# gtest_discover_tests (CMake 3.25) keeps only the first entry of a multi-entry PROPERTIES ENVIRONMENT
+# (its cmake_parse_arguments drops escaped ';'), so discovered tests get theirs from `cmake -E env`,
+# which it runs them (and the discovery) through as the target's CROSSCOMPILING_EMULATOR.
+set(ORIS_TEST_LAUNCHER ${CMAKE_COMMAND} -E env ${ORIS_TEST_ENV})
+
 # Unit tests: the embedded procedural rig and small inputs; no shared data needed.
 file(GLOB ORIS_UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
 add_executable(oris_unit_tests ${ORIS_UNIT_TEST_SOURCES})
 target_include_directories(oris_unit_tests PRIVATE support)
-target_link_libraries(oris_unit_tests PRIVATE oris_cli_args oris_importer oris_render oris_gltf nlohmann_json::nlohmann_json
+target_link_libraries(oris_unit_tests PRIVATE oris_cli_args oris_synth oris_importer oris_render oris_gltf nlohmann_json::nlohmann_json
                       GTest::gtest GTest::gtest_main GTest::gmock)
 target_compile_definitions(oris_unit_tests PRIVATE ORIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(oris_unit_tests PROPERTIES ENVIRONMENT "${ORIS_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+set_property(TARGET oris_unit_tests PROPERTY CROSSCOMPILING_EMULATOR ${ORIS_TEST_LAUNCHER})
+gtest_discover_tests(oris_unit_tests DISCOVERY_TIMEOUT 60)
 
 # Shared-data fixture: unpacks ICT-FaceKit into the build tree (never the source tree), then builds its
 # glTF rig and rig description with the `oris` command itself.
 add_test(NAME data.unpack_ict
          COMMAND ${CMAKE_COMMAND} -DDATA_DIR=${ORIS_DATA_DIR} -DOUT_DIR=${CMAKE_BINARY_DIR}/data
                  -P ${PROJECT_SOURCE_DIR}/cmake/unpack_ict.cmake)
-set_tests_properties(data.unpack_ict PROPERTIES FIXTURES_SETUP ict_unpacked)
+set_tests_properties(data.unpack_ict PROPERTIES FIXTURES_SETUP ict_unpacked SKIP_REGULAR_EXPRESSION "SKIPPED:")
 
 # Data tests: ICT-FaceKit and facecap from ../shared/data. Skipped (and saying so) without the data,
 # failed instead when ORIS_REQUIRE_DATA=1.
@@ -27,10 +33,12 @@ file(GLOB ORIS_DATA_TEST_SOURCES CONFIGURE_DEPENDS data/*.cpp)
 if(ORIS_DATA_TEST_SOURCES)
   add_executable(oris_data_tests ${ORIS_DATA_TEST_SOURCES})
   target_include_directories(oris_data_tests PRIVATE support)
-  target_link_libraries(oris_data_tests PRIVATE oris_importer oris_render oris_gltf nlohmann_json::nlohmann_json
+  target_link_libraries(oris_data_tests PRIVATE oris_synth oris_importer oris_render oris_gltf nlohmann_json::nlohmann_json
                         GTest::gtest GTest::gtest_main)
   target_compile_definitions(oris_data_tests PRIVATE ORIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(oris_data_tests PROPERTIES ENVIRONMENT "${ORIS_TEST_ENV}" FIXTURES_REQUIRED "ict_unpacked;ict_rig;ict_annotated"
+  set_property(TARGET oris_data_tests PROPERTY CROSSCOMPILING_EMULATOR ${ORIS_TEST_LAUNCHER})
+  # One fixture only (see above: a list would lose entries); ict_annotated needs ict_rig needs ict_unpacked.
+  gtest_discover_tests(oris_data_tests PROPERTIES FIXTURES_REQUIRED ict_annotated
                        DISCOVERY_TIMEOUT 60)
 endif()
 

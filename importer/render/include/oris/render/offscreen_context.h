@@ -1,0 +1,87 @@
+// OffscreenContext: a headless OpenGL context (OSMesa, llvmpipe; no window, no display) that renders
+// triangle meshes seen through a PinholeCamera into images: shaded RGBA pictures, per-pixel label
+// images and camera-space depth.
+//
+// Create one per thread and reuse it across frames: the context and its framebuffer are made once and
+// only reallocated when a render asks for another size. A context is current only inside its render
+// calls, so it may move between threads, but must not be used by two threads at once.
+//
+//   oris::render::OffscreenContext gl(1920, 1080);
+//   for (...) {
+//     LabelRender r = gl.render_labels(vertices, triangles, labels, camera);
+//     bool seen = point_visible(r.depth, r.camera, marker, 1e-3);
+//   }
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "oris/render/camera.h"
+#include "oris/render/image.h"
+#include "oris/render/mesh_types.h"
+
+namespace oris::render {
+
+struct ShadedStyle {
+  Eigen::Vector3f color{0.78f, 0.66f, 0.60f};  // surface colour when vertex_colors is empty, linear RGB in [0, 1]
+  VertexColors vertex_colors;                  // #V x 3, or empty
+  Rgba8 background{40, 44, 52, 255};
+  float headlight = 0.60f;  // diffuse intensity of the light at the camera
+  float key_light = 0.45f;  // diffuse intensity of the light above-left of the camera
+  float ambient = 0.15f;
+  bool wireframe = false;  // draw the triangle edges over the surface
+  Eigen::Vector3f wireframe_color{0.12f, 0.12f, 0.14f};
+  float wireframe_width_px = 1.0f;  // output pixels
+  int supersample = 2;              // 1..4: render at k x the size and box-filter down
+};
+
+// A label render: the label of the front-most triangle and its depth at every pixel centre, at
+// `supersample` x the camera's resolution (full resolution, for sub-pixel outline tracing). `camera`
+// is the (scaled) camera of these images.
+struct LabelRender {
+  LabelImage labels;
+  DepthImage depth;
+  PinholeCamera camera;
+  int supersample = 1;
+};
+
+class OffscreenContext {
+ public:
+  // Creates the OSMesa context (24-bit depth, compatibility profile) and a width x height framebuffer.
+  // Throws RenderError when OSMesa cannot create a context (no llvmpipe/softpipe driver) or lacks
+  // framebuffer objects.
+  OffscreenContext(int width, int height);
+  ~OffscreenContext();
+  OffscreenContext(const OffscreenContext&) = delete;
+  OffscreenContext& operator=(const OffscreenContext&) = delete;
+  OffscreenContext(OffscreenContext&&) noexcept;
+  OffscreenContext& operator=(OffscreenContext&&) noexcept;
+
+  // glGetString(GL_VERSION) and glGetString(GL_RENDERER), e.g. "4.5 (Compatibility Profile) Mesa 22.3.6"
+  // and "llvmpipe (LLVM 15.0.6, 256 bits)".
+  std::string gl_version() const;
+  std::string gl_renderer() const;
+
+  // The lit mesh, camera.width x camera.height RGBA, smooth normals from the mesh, both faces lit.
+  RgbaImage render_shaded(const MeshVertices& vertices, const MeshTriangles& triangles, const PinholeCamera& camera,
+                          const ShadedStyle& style = {});
+
+  // Each pixel centre's front-most triangle label (labels: #F; 0 where empty) and depth, no lighting,
+  // no antialiasing: exactly what the rasterizer covered. supersample 1..4.
+  LabelRender render_labels(const MeshVertices& vertices, const MeshTriangles& triangles,
+                            const TriangleLabels& labels, const PinholeCamera& camera, int supersample = 1);
+  // The same into `out`, reusing its memory (for frame loops).
+  void render_labels(const MeshVertices& vertices, const MeshTriangles& triangles, const TriangleLabels& labels,
+                     const PinholeCamera& camera, int supersample, LabelRender& out);
+
+  // Depth only: camera.width x camera.height, rig units along the optical axis, +inf where empty.
+  DepthImage render_depth(const MeshVertices& vertices, const MeshTriangles& triangles, const PinholeCamera& camera);
+  void render_depth(const MeshVertices& vertices, const MeshTriangles& triangles, const PinholeCamera& camera,
+                    DepthImage& out);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace oris::render
