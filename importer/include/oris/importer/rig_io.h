@@ -1,6 +1,8 @@
 // Loading and saving blendshape rigs: glTF 2.0 (morph targets) and OBJ per shape.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -8,9 +10,9 @@
 
 namespace oris {
 
-// Loads the mesh `mesh_name` (empty: the only mesh, or the first one with morph targets) of a .glb or
-// .gltf: its base POSITION is the neutral, its morph targets' POSITION deltas the shapes, named by
-// mesh.extras.targetNames. Dense and sparse accessors, float and KHR_mesh_quantization integer
+// Loads the mesh `mesh_name` (a mesh's name, else a node's whose subtree holds the mesh; empty: the only
+// mesh, or the first one with morph targets) of a .glb or .gltf: its base POSITION is the neutral, its
+// morph targets' POSITION deltas the shapes, named by mesh.extras.targetNames ("target_<i>" without). Dense and sparse accessors, float and KHR_mesh_quantization integer
 // (normalized or not) targets. Node transforms are not applied: rig space is the mesh's own space.
 // unit_m comes from mesh.extras.oris_unit_m when present, else 1 (glTF's metres).
 // Throws InputError naming the file and field.
@@ -29,8 +31,10 @@ ObjMesh load_obj(const std::string& path);
 
 // An OBJ-per-shape rig: `neutral_obj` is the neutral, each of `shape_objs` a shape whose delta is
 // shape - neutral; every OBJ must have the neutral's vertex count (else InputError naming the file).
-// Shape names are the file names without .obj.
+// Shape names are the file names without .obj. `on_file_read(done, total)`, when given, is called after
+// each OBJ is read (total = 1 + shape count), for a progress bar.
 BlendshapeRig load_obj_rig(const std::string& neutral_obj, const std::vector<std::string>& shape_objs,
-                           double unit_m);
+                           double unit_m,
+                           const std::function<void(size_t done, size_t total)>& on_file_read = {});
 
 }  // namespace oris
