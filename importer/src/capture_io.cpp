@@ -31,12 +31,6 @@ std::string curve_path(size_t f, size_t c) {
   return element_path(member_path(frame_path(f), "curves"), c);
 }
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 // ---- Parsing (types) ----
 
 Camera parse_camera(const JsonField& f) {
@@ -151,7 +145,7 @@ void check_curve(const Capture& capture, const CurveTrack& curve, const std::str
   const auto [s0, s1] = curve.span;
   if (!std::isfinite(s0) || !std::isfinite(s1) || s0 < 0.0 || s1 > 1.0 || !(s0 < s1))
     throw InputError(file, member_path(path, "span"),
-                     "expected a span [s0, s1] with 0 <= s0 < s1 <= 1, got [" + fmt(s0) + ", " + fmt(s1) + "]");
+                     "expected a span [s0, s1] with 0 <= s0 < s1 <= 1, got [" + message_number(s0) + ", " + message_number(s1) + "]");
   if (curve.points.size() < 2)
     throw InputError(file, member_path(path, "points"),
                      "expected at least 2 points, got " + std::to_string(curve.points.size()));
@@ -195,7 +189,7 @@ constexpr const char* kWrittenValue = "(value being written)";
 
 void validate_capture(const Capture& capture, const std::string& file) {
   if (!std::isfinite(capture.fps) || capture.fps <= 0.0)
-    throw InputError(file, "fps", "expected frames per second > 0, got " + fmt(capture.fps));
+    throw InputError(file, "fps", "expected frames per second > 0, got " + message_number(capture.fps));
   if (capture.frame_count <= 0)
     throw InputError(file, "frame_count", "expected a frame count > 0, got " + std::to_string(capture.frame_count));
   check_camera_list(capture.cameras, file);

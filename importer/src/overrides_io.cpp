@@ -30,12 +30,6 @@ std::string override_path(size_t l, size_t o) {
   return element_path(member_path(layer_path(l), "overrides"), o);
 }
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 WeightOverride parse_override(const JsonField& f) {
   WeightOverride o;
   o.target = f.required("target").as_nonempty_string();
@@ -81,7 +75,7 @@ const char* override_mode_name(OverrideMode mode) {
 void validate_overrides(const Overrides& overrides, const std::string& file) {
   if (!std::isfinite(overrides.corrective_amount) || overrides.corrective_amount < 0.0)
     throw InputError(file, "corrective_amount",
-                     "expected a finite amount >= 0, got " + fmt(overrides.corrective_amount));
+                     "expected a finite amount >= 0, got " + message_number(overrides.corrective_amount));
   for (size_t l = 0; l < overrides.layers.size(); ++l) {
     const OverrideLayer& layer = overrides.layers[l];
     for (size_t i = 0; i < layer.overrides.size(); ++i) {

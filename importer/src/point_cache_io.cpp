@@ -50,12 +50,6 @@ void decode_floats(const char* bytes, size_t n, float* out) {
   }
 }
 
-std::string to_text(float v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", static_cast<double>(v));
-  return buf;
-}
-
 // The header, checked; positions left empty.
 PointCache decode_header(const char* header, std::uint64_t actual_bytes, const std::string& file) {
   if (actual_bytes < kHeaderBytes)
@@ -81,7 +75,7 @@ PointCache decode_header(const char* header, std::uint64_t actual_bytes, const s
   if (!std::isfinite(cache.start_frame)) throw InputError(file, "header.start_frame", "expected a finite start frame");
   if (!std::isfinite(cache.sample_rate) || cache.sample_rate <= 0.0f)
     throw InputError(file, "header.sample_rate",
-                     "expected frames between samples > 0, got " + to_text(cache.sample_rate));
+                     "expected frames between samples > 0, got " + message_number(cache.sample_rate));
   const std::uint64_t expected = point_cache_file_size(cache.point_count, cache.sample_count);
   if (expected == 0 || expected > static_cast<std::uint64_t>(PTRDIFF_MAX))
     throw InputError(file, "header.point_count x header.sample_count",
@@ -105,7 +99,7 @@ void check_finite(const PointCache& cache, const std::string& file) {
       throw InputError(file,
                        "samples[" + std::to_string(sample) + "].points[" +
                            std::to_string(point % static_cast<size_t>(cache.point_count)) + "]",
-                       "expected finite coordinates (x, y, z), got " + to_text(p[i]));
+                       "expected finite coordinates (x, y, z), got " + message_number(p[i]));
     }
   }
 }

@@ -22,13 +22,6 @@ constexpr const char* kFormat = "oris.rig";
 constexpr int kVersion = 1;
 constexpr double kWeightSumTolerance = 1e-6;
 
-// A double for a message: 6 significant digits.
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 bool is_contour_name(const std::string& name) {
   return std::any_of(kContourNames.begin(), kContourNames.end(), [&](const char* c) { return name == c; });
 }
@@ -101,7 +94,7 @@ void check_bound(const std::pair<double, double>& b, const std::string& file, co
     throw InputError(file, path, "expected finite bounds [lo, hi]");
   if (b.first > b.second)
     throw InputError(file, path,
-                     "expected bounds [lo, hi] with lo <= hi, got [" + fmt(b.first) + ", " + fmt(b.second) + "]");
+                     "expected bounds [lo, hi] with lo <= hi, got [" + message_number(b.first) + ", " + message_number(b.second) + "]");
 }
 
 void check_index(int index, const std::string& file, const std::string& path) {
@@ -131,12 +124,12 @@ void check_markers(const std::vector<MarkerPoint>& markers, const std::string& f
       const std::string wpath = element_path(member_path(path, "weights"), k);
       if (!std::isfinite(w)) throw InputError(file, wpath, "expected a finite barycentric weight");
       if (w < -kWeightSumTolerance || w > 1.0 + kWeightSumTolerance)
-        throw InputError(file, wpath, "expected a barycentric weight in [0, 1], got " + fmt(w));
+        throw InputError(file, wpath, "expected a barycentric weight in [0, 1], got " + message_number(w));
       sum += w;
     }
     if (std::abs(sum - 1.0) > kWeightSumTolerance)
       throw InputError(file, member_path(path, "weights"),
-                       "expected barycentric weights that sum to 1, got sum " + fmt(sum));
+                       "expected barycentric weights that sum to 1, got sum " + message_number(sum));
   }
 }
 
@@ -190,7 +183,7 @@ void check_eyes(const RigDescription& desc, const std::string& file) {
       throw InputError(file, member_path(path, "cornea_center"), "expected a finite point");
     if (!std::isfinite(cornea.radius) || cornea.radius <= 0.0)
       throw InputError(file, member_path(path, "cornea_radius"),
-                       "expected a radius > 0 (rig units), got " + fmt(cornea.radius));
+                       "expected a radius > 0 (rig units), got " + message_number(cornea.radius));
   }
 }
 
@@ -198,7 +191,7 @@ void check_eyes(const RigDescription& desc, const std::string& file) {
 void check_description(const RigDescription& desc, const std::string& file) {
   if (desc.mesh.empty()) throw InputError(file, "mesh", "expected the glTF file name of the rig mesh");
   if (!std::isfinite(desc.unit_m) || desc.unit_m <= 0.0)
-    throw InputError(file, "unit_m", "expected metres per rig unit > 0, got " + fmt(desc.unit_m));
+    throw InputError(file, "unit_m", "expected metres per rig unit > 0, got " + message_number(desc.unit_m));
   check_bound(desc.default_bounds, file, "weight_bounds.default");
   for (const auto& [name, bound] : desc.shape_bounds) {
     if (name.empty() || name == "default") throw InputError(file, "weight_bounds", "expected shape names as keys");

@@ -6,6 +6,7 @@
 // such as `header.point_count`.
 #pragma once
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -32,5 +33,12 @@ class InputError : public std::runtime_error {
   std::string path_;
   std::string expected_;
 };
+
+// A number for a message: 6 significant digits ("%g").
+inline std::string message_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 
 }  // namespace oris
