@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "temp_dir.h"
+
 namespace oris::test {
 
 struct OrisRun {
@@ -23,14 +25,6 @@ struct OrisRun {
 inline std::string oris_exe() {
   const char* e = std::getenv("ORIS_EXE");
   return e ? e : "oris";
-}
-
-// A fresh, empty folder under the system temp folder for one test.
-inline std::filesystem::path fresh_temp_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("oris_test_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
 }
 
 inline std::string shell_quote(const std::string& s) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "temp_dir.h"
+
 #include <unistd.h>
 
 #include <filesystem>
@@ -13,12 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const char* name) {
-  fs::path d = fs::temp_directory_path() / (std::string("oris_atomic_") + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const char* name) { return oris::test::fresh_temp_dir(std::string("atomic_") + name); }
 
 TEST(AtomicFile, WritesAndReadsBack) {
   fs::path d = fresh_dir("rw");

@@ -1,6 +1,8 @@
 // Every interchange format (spec/formats.md) written and read back: values compare exactly, doubles
 // bit for bit.
 #include <gtest/gtest.h>
+
+#include "temp_dir.h"
 #include <unistd.h>
 
 #include <bit>
@@ -23,12 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const char* name) {
-  fs::path d = fs::temp_directory_path() / (std::string("oris_formats_") + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const char* name) { return oris::test::fresh_temp_dir(std::string("formats_") + name); }
 
 size_t file_count(const fs::path& d) {
   return static_cast<size_t>(std::distance(fs::directory_iterator(d), fs::directory_iterator()));
