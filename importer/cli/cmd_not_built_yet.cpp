@@ -7,17 +7,6 @@ int run_rig_creature(int argc, char** argv) {
   return not_built(argc, argv, "oris rig creature", "oris rig creature RIG.glb --preset wide-mouth --out CREATURE.glb",
                    "issue 7 (retargeting)");
 }
-int run_synth(int argc, char** argv) {
-  return not_built(argc, argv, "oris synth",
-                   "oris synth --rig R.rig.json --weights W.csv --out DIR [--noise-px S] [--dropout P] [--seed N] "
-                   "[--cameras FILE.json]",
-                   "issue 3 (synthetic captures)");
-}
-int run_eval(int argc, char** argv) {
-  return not_built(argc, argv, "oris eval",
-                   "oris eval --rig R.rig.json --truth T.pc2 --solved S.pc2 [--out METRICS.json] [--plot ERR.png]",
-                   "issue 3 (error metrics)");
-}
 int run_solve(int argc, char** argv) {
   return not_built(argc, argv, "oris solve",
                    "oris solve --rig R.rig.json --capture C.json --out OUT.glb [--pc2 OUT.pc2] [--weights-csv W.csv] "

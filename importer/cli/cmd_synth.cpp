@@ -1,0 +1,157 @@
+// `oris synth --rig R.rig.json --weights W.csv --out DIR [--noise-px S] [--dropout P] [--seed N]
+// [--cameras FILE.json]`: renders a ground-truth performance through helmet cameras into
+// DIR/capture.json, DIR/truth.pc2 and DIR/truth_weights.csv (and DIR/cameras.json, the helmet rig used).
+//
+// `oris synth script --out W.csv [--frames N] [--first-frame F]` writes the scripted demo performance
+// (synth_script.h) as a weights CSV.
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <thread>
+
+#include "arg_parser.h"
+#include "commands.h"
+#include "oris/importer/capture_io.h"
+#include "oris/importer/input_error.h"
+#include "oris/importer/point_cache_io.h"
+#include "oris/importer/progress.h"
+#include "oris/importer/rig_description_io.h"
+#include "oris/importer/weight_columns.h"
+#include "oris/importer/weights_csv_io.h"
+#include "oris/synth/synth_script.h"
+#include "oris/synth/synthesize.h"
+
+namespace oris::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int run_synth_script(int argc, char** argv) {
+  ArgParser args("oris synth script",
+                 "Writes the scripted demo performance (blinks, smiles, speech, wide open, pressed lips, lip rolls) as "
+                 "a weights CSV with ARKit columns.");
+  args.option("out", "W.csv", "the weights CSV to write", true);
+  args.option("frames", "N", "how many frames (the 240-frame script repeats)", false, "240");
+  args.option("first-frame", "F", "the first frame number", false, "1");
+  if (!args.parse(argc, argv)) return 0;
+  const long frames = args.get_int("frames");
+  if (frames < 1 || frames > 10000000) throw UsageError("oris synth script: --frames must be at least 1");
+  const WeightsTable table = synth::scripted_performance(static_cast<int>(frames), static_cast<int>(args.get_int("first-frame")));
+  write_weights_csv(table, args.get("out"));
+  std::printf("%s: %ld frames, %zu columns\n", args.get("out").c_str(), frames, table.names.size());
+  return 0;
+}
+
+}  // namespace
+
+int run_synth(int argc, char** argv) {
+  if (argc >= 2 && std::strcmp(argv[1], "script") == 0) return run_synth_script(argc - 1, argv + 1);
+  ArgParser args("oris synth",
+                 "Renders a ground-truth performance through helmet cameras: markers, bundles and traced lip and lid "
+                 "curves in DIR/capture.json, the truth in DIR/truth.pc2 and DIR/truth_weights.csv. "
+                 "(`oris synth script --out W.csv` writes a scripted demo performance.)");
+  args.option("rig", "R.rig.json", "the rig description (its glb beside it)", true);
+  args.option("weights", "W.csv", "the performance: a weights CSV, columns by shape name (ARKit names map onto _L/_R)",
+              true);
+  args.option("out", "DIR", "the folder to write", true);
+  args.option("noise-px", "S", "marker noise (std. dev. per axis) and curve noise scale, pixels", false, "0.3");
+  args.option("dropout", "P", "probability that a visible marker is lost in a camera and frame", false, "0.02");
+  args.option("seed", "N", "random seed: the same seed gives byte-identical files", false, "1");
+  args.option("cameras", "FILE.json", "the helmet rig (oris.cameras) instead of the default two cameras");
+  args.option("fps", "FPS", "frames per second of the capture", false, "30");
+  args.option("threads", "N", "frames rendered in parallel (the result does not depend on it)", false,
+              std::to_string(std::max(1u, std::min(8u, std::thread::hardware_concurrency()))));
+  args.flag("quiet", "no progress bar and no summary");
+  if (!args.parse(argc, argv)) return 0;
+
+  synth::SynthOptions options;
+  options.noise_px = args.get_double("noise-px");
+  options.dropout = args.get_double("dropout");
+  const long seed = args.get_int("seed");
+  const double fps = args.get_double("fps");
+  const long threads = args.get_int("threads");
+  if (options.noise_px < 0.0) throw UsageError("oris synth: --noise-px must be >= 0");
+  if (options.dropout < 0.0 || options.dropout > 1.0) throw UsageError("oris synth: --dropout must be in [0, 1]");
+  if (!(fps > 0.0)) throw UsageError("oris synth: --fps must be > 0");
+  if (threads < 1 || threads > 256) throw UsageError("oris synth: --threads must be in 1..256");
+  options.seed = static_cast<std::uint64_t>(seed);
+  options.threads = static_cast<int>(threads);
+  const bool quiet = args.has("quiet");
+  const auto start = std::chrono::steady_clock::now();
+
+  const std::string rig_path = args.get("rig"), weights_path = args.get("weights");
+  const LoadedRig loaded = load_rig(rig_path);
+  const BlendshapeRig& rig = loaded.rig;
+  const RigDescription& desc = loaded.description;
+  const WeightsTable table = read_weights_csv(weights_path);
+  for (size_t i = 1; i < table.frames.size(); ++i)
+    if (table.frames[i] != table.frames[i - 1] + 1)
+      throw InputError(weights_path, "line " + std::to_string(i + 2) + ", column frame",
+                       "contiguous frame numbers (" + std::to_string(table.frames[i - 1] + 1) +
+                           " next): truth.pc2 holds one mesh per frame");
+  const WeightColumnMap map = map_weight_columns(table.names, rig);
+  if (!map.unknown_columns.empty()) {
+    std::string list;
+    for (const std::string& c : map.unknown_columns) list += (list.empty() ? "" : ", ") + c;
+    std::fprintf(stderr, "warning: %s: %zu columns drive no shape of %s (ignored): %s\n", weights_path.c_str(),
+                 map.unknown_columns.size(), rig_path.c_str(), list.c_str());
+  }
+  if (!quiet && !map.undriven_shapes.empty())
+    std::fprintf(stderr, "note: %zu shapes of the rig have no column and stay at 0\n", map.undriven_shapes.size());
+  const Eigen::MatrixXd weights = rig_weights_from_table(table, map, rig.shape_count());
+
+  std::vector<Camera> cameras;
+  if (args.has("cameras")) cameras = read_cameras(args.get("cameras"));
+  const synth::SynthScene scene = synth::make_synth_scene(rig, desc, cameras, rig_path);
+
+  const fs::path out = args.get("out");
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (!fs::is_directory(out)) throw InputError(out.string(), "", "a folder that can be created and written");
+
+  const int n = static_cast<int>(table.frames.size());
+  Capture capture;
+  {
+    Progress progress("synth", n, quiet);
+    int reported = 0;
+    capture = synth::synthesize_capture(scene, weights, table.frames, fps, options, [&](int done) {
+      progress.advance(done - reported);
+      reported = done;
+    });
+  }
+  std::vector<Camera> used;
+  for (const synth::SynthCamera& c : scene.cameras) used.push_back(c.camera);
+  write_capture(capture, (out / "capture.json").string());
+  write_cameras(used, (out / "cameras.json").string());
+  Pc2Writer pc2((out / "truth.pc2").string(), rig.vertex_count(), n, static_cast<float>(table.frames.front()));
+  for (int i = 0; i < n; ++i) pc2.add_sample(rig.evaluate(weights.row(i).transpose()), desc.unit_m);
+  pc2.commit();
+  WeightsTable truth;
+  truth.names = rig.shape_names;
+  truth.frames = table.frames;
+  truth.values = weights;
+  write_weights_csv(truth, (out / "truth_weights.csv").string());
+
+  if (!quiet) {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    size_t markers = 0, bundles = 0, curves = 0, expected_curves = 0;
+    for (const CaptureFrame& f : capture.frames) {
+      for (const auto& [camera, seen] : f.markers) markers += seen.size();
+      bundles += f.bundles.size();
+      curves += f.curves.size();
+    }
+    for (const synth::SynthCamera& c : scene.cameras) expected_curves += c.curves.size() * static_cast<size_t>(n);
+    std::printf("%s: %d frames (%d..%d), %zu cameras, %zu markers\n", out.string().c_str(), n, table.frames.front(),
+                table.frames.back(), scene.cameras.size(), scene.markers.size());
+    std::printf("  markers seen per frame (all cameras): %.1f, bundles per frame: %.1f\n",
+                static_cast<double>(markers) / n, static_cast<double>(bundles) / n);
+    std::printf("  curves traced: %zu of %zu (%.1f per frame)\n", curves, expected_curves, static_cast<double>(curves) / n);
+    std::printf("  %.2f s (%d threads)\n", seconds, options.threads);
+  }
+  return 0;
+}
+
+}  // namespace oris::cli
