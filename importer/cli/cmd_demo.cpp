@@ -41,6 +41,8 @@ int run_demo(int argc, char** argv) {
   const std::string rig = (out / "procedural.rig.json").string();
   const std::string front = (out / "procedural-annotation.png").string();
   const std::string mouth = (out / "procedural-annotation-mouth.png").string();
+  const std::string performance = (out / "performance.csv").string();
+  const std::string capture = (out / "capture").string();
 
   if (int rc = run_step("build the procedural face rig", run_rig_procedural, {"procedural", "--out", glb})) return rc;
   if (int rc = run_step("annotate it", run_rig_annotate, {"annotate", glb, "--preset", "procedural", "--out", rig}))
@@ -49,13 +51,26 @@ int run_demo(int argc, char** argv) {
     return rc;
   if (int rc = run_step("render the mouth contours", run_rig_preview, {"preview", rig, "--out", mouth, "--view", "mouth"}))
     return rc;
+  if (int rc = run_step("script a performance (blinks, smiles, speech, lip rolls)", run_synth,
+                        {"synth", "script", "--out", performance, "--frames", "90"}))
+    return rc;
+  if (int rc = run_step("synthesize its capture through two helmet cameras", run_synth,
+                        {"synth", "--rig", rig, "--weights", performance, "--out", capture}))
+    return rc;
 
   std::printf("\nDone. In %s:\n", out.string().c_str());
   std::printf("  %-34s the procedural face rig (glTF 2.0, morph targets)\n", "procedural.glb");
   std::printf("  %-34s its rig description (markers, contours, corneas, border)\n", "procedural.rig.json");
   std::printf("  %-34s the annotation, front view\n", "procedural-annotation.png");
   std::printf("  %-34s the lip candidate contours\n", "procedural-annotation-mouth.png");
-  std::printf("\nNot built yet: synth (issue 3), solve (issue 4), clip export (issue 5), runtime playback (issue 6),\n"
+  std::printf("  %-34s a scripted 90-frame performance (weights CSV)\n", "performance.csv");
+  std::printf("  %-34s its synthetic capture: markers, bundles, traced curves\n", "capture/capture.json");
+  std::printf("  %-34s the ground truth (meshes in metres, weights)\n", "capture/truth.pc2, truth_weights.csv");
+  std::printf("  %-34s the helmet cameras used\n", "capture/cameras.json");
+  std::printf("\nMeasure a solve against the truth with:\n  oris eval --rig %s --truth %s/truth.pc2 --solved SOLVED.pc2 "
+              "--plot err.png\n",
+              rig.c_str(), capture.c_str());
+  std::printf("\nNot built yet: solve (issue 4), clip export (issue 5), runtime playback (issue 6),\n"
               "retargeting (issue 7), viewer (issue 8).\n");
   return 0;
 }
