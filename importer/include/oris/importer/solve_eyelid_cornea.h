@@ -1,0 +1,65 @@
+// Eyelids on the cornea (paper 4.2, "Fitting 3D eyelid curves"): each traced lid point's camera ray is
+// cast onto the eye's cornea sphere (RigDescription::eyes), giving a 3D curve; the lid's chosen
+// occluding contour (the same choice as the 2D correspondence) is matched to it by end points and arc
+// length in 3D, and its vertices get 3D targets (eq. 2). A target between two lifted points (on the
+// polyline's chord) is moved back onto the sphere along its radius, so every target is on the cornea.
+//
+// A ray that misses the sphere by at most `miss_tolerance` cornea radii takes the sphere point nearest
+// to it (a lid traced just outside the cornea's outline, as at the canthi); a ray that misses by more is
+// skipped. A curve with fewer than 2 points left on the sphere gives no constraint.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "oris/importer/capture.h"
+#include "oris/importer/rig_description.h"
+#include "oris/importer/solve_contour_correspondence.h"
+
+namespace oris {
+
+// A camera ray: origin + t * direction, t >= 0 in front of the camera.
+struct CameraRay {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();     // the camera centre, rig units
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  // unit length, rig space
+};
+
+// The ray from P's centre through `pixel`: direction M^-1 [u, v, 1] (P = [M | p4]), the side where w > 0.
+CameraRay camera_ray(const Projection& P, const Eigen::Vector2d& pixel);
+
+// The first point of `ray` (t >= 0) on the sphere, or, when the ray misses it by at most
+// miss_tolerance * radius, the sphere point nearest to the ray; nullopt otherwise (also when the
+// sphere is behind the camera).
+std::optional<Eigen::Vector3d> cast_onto_sphere(const CameraRay& ray, const Cornea& sphere, double miss_tolerance = 0.1);
+
+// One vertex pulled towards a 3D point (eq. 2).
+struct LidPointConstraint {
+  int vertex = -1;                                   // rig vertex index
+  int camera = -1;                                   // the camera that traced the curve
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // rig units, on the cornea
+  double weight = 0.5;                               // omega
+  std::string contour;                               // "lid_upper_L", ...
+};
+
+struct EyelidOptions {
+  double weight = 0.5;          // omega of every constraint
+  double miss_tolerance = 0.1;  // cornea radii (cast_onto_sphere)
+};
+
+// The 3D lid constraints of `frame`: every lid curve (a contour with an eye in `desc`, whose eye has a
+// cornea) uses `choices` (ContourCorrespondence::choices of the same frame) for its candidate, or
+// choose_candidate on V when it has none. Curves whose camera is unknown throw InputError naming `file`.
+//   V  #V x 3, the mesh whose vertex positions define the chain's arc length, rig units
+std::vector<LidPointConstraint> eyelid_cornea_constraints(const ContourSetup& setup, const RigDescription& desc,
+                                                          const std::vector<Camera>& cameras, const CaptureFrame& frame,
+                                                          const Vertices& V, const ContourChoices& choices,
+                                                          const EyelidOptions& options = {},
+                                                          const std::string& file = "capture");
+
+// The constraints as the solver's 3D point constraints (eq. 2, solve_point_constraints.h) on single
+// vertices (barycentric weights 1, 0, 0), omega = weight.
+std::vector<PointConstraint> as_point_constraints(const std::vector<LidPointConstraint>& lids);
+
+}  // namespace oris
