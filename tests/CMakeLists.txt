@@ -4,6 +4,9 @@ include(GoogleTest)
 # Where the shared data is: $ORIS_DATA_DIR at test time, else this default.
 set(ORIS_TEST_ENV "ORIS_DEFAULT_DATA_DIR=${ORIS_DATA_DIR}" "ORIS_BUILD_DATA_DIR=${CMAKE_BINARY_DIR}/data"
     "ORIS_EXE=$<TARGET_FILE:oris>")
+if(ORIS_SANITIZE)
+  list(APPEND ORIS_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+endif()
 
 # gtest_discover_tests (CMake 3.25) keeps only the first entry of a multi-entry PROPERTIES ENVIRONMENT
 # (its cmake_parse_arguments drops escaped ';'), so discovered tests get theirs from `cmake -E env`,
