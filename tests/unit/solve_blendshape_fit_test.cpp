@@ -9,21 +9,14 @@
 #include "oris/importer/solve_blendshape_fit.h"
 #include "oris/importer/triangulate.h"
 #include "oris/synth/helmet_cameras.h"
+#include "procedural_setup.h"
 
 namespace {
 
 using namespace oris;
 
-struct ProceduralSetup {
-  BlendshapeRig rig = make_procedural_face();
-  RigDescription desc = annotate_procedural(rig);
-  std::vector<Camera> cameras = default_helmet_cameras(rig, desc);
-};
-
-const ProceduralSetup& setup() {
-  static const ProceduralSetup s;
-  return s;
-}
+using test::ProceduralSetup;
+const ProceduralSetup& setup() { return test::procedural_setup(); }
 
 Eigen::VectorXd weights_of(const BlendshapeRig& rig, const std::vector<std::pair<std::string, double>>& named) {
   Eigen::VectorXd w = Eigen::VectorXd::Zero(rig.shape_count());

@@ -9,21 +9,14 @@
 #include "oris/importer/solve_point_constraints.h"
 #include "oris/importer/triangulate.h"
 #include "oris/synth/helmet_cameras.h"
+#include "procedural_setup.h"
 
 namespace {
 
 using namespace oris;
 
-struct ProceduralSetup {
-  BlendshapeRig rig = make_procedural_face();
-  RigDescription desc = annotate_procedural(rig);
-  std::vector<Camera> cameras = default_helmet_cameras(rig, desc);
-};
-
-const ProceduralSetup& setup() {
-  static const ProceduralSetup s;
-  return s;
-}
+using test::ProceduralSetup;
+const ProceduralSetup& setup() { return test::procedural_setup(); }
 
 double depth_of(const Projection& P, const Eigen::Vector3d& x) { return P.row(2).head<3>().dot(x) + P(2, 3); }
 
