@@ -51,8 +51,11 @@ BlendshapeFitResult BlendshapeFit::fit(std::vector<PointConstraint> constraints,
   BoundedStart start;
   start.x = w_prev;
   start.active = previous_active;
-  const BoundedSolution solution =
-      solve_bounded_least_squares(rows.A, rows.b, lo_, hi_, options.smooth, w_prev, start);
+  // smooth |w - w_prev|^2 + ridge |w|^2 = (smooth + ridge) |w - smooth / (smooth + ridge) w_prev|^2 + const.
+  const double ridge = rows.A.rows() > 0 ? options.ridge * rows.A.colwise().squaredNorm().mean() : options.ridge;
+  const double lambda = options.smooth + ridge;
+  const Eigen::VectorXd target = lambda > 0.0 ? Eigen::VectorXd((options.smooth / lambda) * w_prev) : w_prev;
+  const BoundedSolution solution = solve_bounded_least_squares(rows.A, rows.b, lo_, hi_, lambda, target, start);
 
   BlendshapeFitResult result;
   result.weights = Eigen::VectorXd::Zero(rig_shape_count_);

@@ -23,6 +23,10 @@ std::vector<int> shape_subset(const BlendshapeRig& rig, const std::vector<std::s
 struct BlendshapeFitOptions {
   double smooth = 0.0;          // lambda: weight of |w - w_prev|^2 (weights are unitless)
   bool divide_by_depth = true;  // scale pixel rows by 1 / depth of the point on the previous frame's mesh
+  // + ridge * mean(diag(A^T A)) |w|^2: makes the minimizer unique when no constraint sees a shape (it
+  // then stays 0 instead of keeping whatever the warm start held), so a frame's result does not depend on
+  // the frames solved before it. 1e-9 moves a well-posed solution by about 1e-9 relative.
+  double ridge = 1e-9;
 };
 
 struct BlendshapeFitResult {

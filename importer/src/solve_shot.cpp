@@ -1,0 +1,312 @@
+#include "oris/importer/solve_shot.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <thread>
+
+#include "oris/importer/capture_io.h"
+#include "oris/importer/input_error.h"
+#include "oris/importer/solve_eyelid_cornea.h"
+#include "oris/importer/solve_point_constraints.h"
+
+namespace oris {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+void require_weight(double value, const std::string& option) {
+  if (!(value >= 0.0) || !std::isfinite(value))
+    throw InputError("options", option, "expected a finite weight >= 0, got " + message_number(value));
+}
+
+// Copies of `constraints` with every omega set to `omega` (0: none).
+std::vector<PointConstraint> weighted(const std::vector<PointConstraint>& constraints, double omega) {
+  if (omega == 0.0) return {};
+  std::vector<PointConstraint> out = constraints;
+  for (PointConstraint& c : out) c.omega = omega;
+  return out;
+}
+
+void append(std::vector<PointConstraint>& to, const std::vector<PointConstraint>& from) {
+  to.insert(to.end(), from.begin(), from.end());
+}
+
+// `frame` without the held-out markers (2D and bundles), and the held-out 2D dots alone.
+void split_holdout(const CaptureFrame& frame, const std::set<std::string>& holdout, CaptureFrame& kept,
+                   CaptureFrame& held) {
+  kept = frame;
+  held = CaptureFrame{};
+  held.frame = frame.frame;
+  if (holdout.empty()) return;
+  for (auto& [camera, dots] : kept.markers)
+    for (auto it = dots.begin(); it != dots.end();)
+      if (holdout.count(it->first)) {
+        held.markers[camera][it->first] = it->second;
+        it = dots.erase(it);
+      } else {
+        ++it;
+      }
+  for (auto it = kept.bundles.begin(); it != kept.bundles.end();)
+    it = holdout.count(it->first) ? kept.bundles.erase(it) : std::next(it);
+}
+
+bool tracks_anything(const CaptureFrame& frame, bool use_curves) {
+  for (const auto& [camera, dots] : frame.markers)
+    if (!dots.empty()) return true;
+  if (!frame.bundles.empty()) return true;
+  return use_curves && !frame.curves.empty();
+}
+
+// scale: units per constraint_errors unit (1 for pixels, unit_m * 1000 for millimetres).
+ResidualSummary summarize(const std::vector<PointConstraint>& constraints, const Vertices& mesh, double scale) {
+  ResidualSummary s;
+  if (constraints.empty()) return s;
+  const Eigen::VectorXd errors = constraint_errors(constraints, mesh) * scale;
+  s.count = static_cast<int>(errors.size());
+  s.rms = std::sqrt(errors.squaredNorm() / static_cast<double>(errors.size()));
+  s.max = errors.maxCoeff();
+  return s;
+}
+
+}  // namespace
+
+// One frame between step 1 and step 2: its result so far and its constraints by kind (omega 1).
+struct ShotSolver::Step2Job {
+  FrameSolve result;
+  Vertices blend;                       // #V x 3, V_blend
+  std::vector<PointConstraint> markers;  // 2D dots used
+  std::vector<PointConstraint> bundles;
+  std::vector<PointConstraint> lips;     // 2D lip contour points
+  std::vector<PointConstraint> lids_2d;  // 2D lid contour points (step 1)
+  std::vector<PointConstraint> lids_3d;  // lid contour points on the cornea (step 2)
+  std::vector<PointConstraint> holdout;  // withheld dots, measured only
+};
+
+ShotSolver::ShotSolver(const BlendshapeRig& rig, const RigDescription& desc, const Capture& capture,
+                       SolveOptions options, const std::string& capture_file)
+    : rig_(rig), desc_(desc), capture_(capture), options_(std::move(options)), capture_file_(capture_file) {
+  if (options_.contour_iterations < 1)
+    throw InputError("options", "--contour-iterations", "expected at least 1 iteration");
+  if (options_.threads < 1) throw InputError("options", "--threads", "expected at least 1 thread");
+  require_weight(options_.smooth, "--smooth");
+  require_weight(options_.fit.markers, "fit.markers");
+  require_weight(options_.fit.curves, "fit.curves");
+  require_weight(options_.fit.bundles, "fit.bundles");
+  require_weight(options_.corrective.laplacian, "--laplacian-weight");
+  require_weight(options_.corrective.markers, "corrective.markers");
+  require_weight(options_.corrective.bundles, "corrective.bundles");
+  require_weight(options_.corrective.curves, "corrective.curves");
+  require_weight(options_.corrective.lids, "corrective.lids");
+  for (const std::string& name : options_.holdout_markers) {
+    const bool known = std::any_of(desc.markers.begin(), desc.markers.end(),
+                                   [&](const MarkerPoint& m) { return m.name == name; });
+    if (!known) throw InputError("options", "--holdout-markers", "expected marker names of the rig, got \"" + name + "\"");
+  }
+  validate_capture_against_rig(capture, desc, capture_file);
+
+  shapes_ = shape_subset(rig, options_.exclude_shapes);
+  const std::vector<int> constrainable = constrainable_vertices(desc);
+  fit_ = std::make_unique<BlendshapeFit>(rig, desc, shapes_, constrainable);
+  if (options_.contours) contour_setup_ = make_contour_setup(rig.neutral, rig.triangles, desc);
+
+  std::vector<int> corrective;
+  if (desc.corrective_vertices) {
+    corrective = *desc.corrective_vertices;
+  } else {
+    corrective.resize(static_cast<size_t>(rig.vertex_count()));
+    for (int v = 0; v < rig.vertex_count(); ++v) corrective[static_cast<size_t>(v)] = v;
+  }
+  std::sort(corrective.begin(), corrective.end());
+  corrective.erase(std::unique(corrective.begin(), corrective.end()), corrective.end());
+  const std::set<int> fixed(desc.fixed_vertices.begin(), desc.fixed_vertices.end());
+  for (int v : corrective)
+    if (!fixed.count(v)) corrective_vertices_.push_back(v);
+  if (options_.correctives)
+    corrective_ = std::make_unique<CorrectiveSolver>(rig.neutral, rig.triangles, corrective, desc.fixed_vertices,
+                                                     options_.corrective.laplacian, constrainable);
+}
+
+ShotSolver::~ShotSolver() = default;
+
+void ShotSolver::solve_step1(const CaptureFrame& raw_frame, ShotState& state, Step2Job& job) const {
+  const Clock::time_point start = Clock::now();
+  FrameSolve& r = job.result;
+  r.frame = raw_frame.frame;
+  if (!state.started) {
+    state.weights = Eigen::VectorXd::Zero(rig_.shape_count());
+    state.active.clear();
+    state.blend = rig_.neutral;
+    state.choices.clear();
+    state.first_choices.clear();
+    state.corrective = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(corrective_vertices_.size()), 3);
+  }
+
+  const std::set<std::string> holdout(options_.holdout_markers.begin(), options_.holdout_markers.end());
+  CaptureFrame frame, held;
+  split_holdout(raw_frame, holdout, frame, held);
+  job.holdout = frame_point_constraints(capture_, held, desc_, 1.0, 0.0, capture_file_);
+
+  if (!tracks_anything(frame, options_.contours)) {
+    r.carried = true;
+    r.weights = state.weights;
+    job.blend = state.blend;
+    r.times.constraints_ms = ms_since(start);
+    return;
+  }
+
+  for (PointConstraint& c : frame_point_constraints(capture_, frame, desc_, 1.0, 1.0, capture_file_))
+    (c.target == PointTarget::pixel ? job.markers : job.bundles).push_back(c);
+
+  const ContourChoices* fixed =
+      options_.fixed_contours && !state.first_choices.empty() ? &state.first_choices : nullptr;
+  ContourChoices choices = state.choices;
+  const Vertices* reference = &state.blend;
+  BlendshapeFitResult fit;
+  BlendshapeFitOptions fit_options;
+  fit_options.smooth = options_.smooth;
+  const int rounds = options_.contours ? options_.contour_iterations : 1;
+  for (int round = 0; round < rounds; ++round) {
+    Clock::time_point stage = Clock::now();
+    if (options_.contours) {
+      ContourOptions contour_options;
+      contour_options.weight = 1.0;
+      contour_options.fixed = fixed;
+      const ContourCorrespondence correspondence =
+          contour_correspondence(contour_setup_, capture_.cameras, frame, *reference, choices, contour_options,
+                                 capture_file_);
+      std::vector<ContourPointConstraint> lips, lids;
+      for (const ContourPointConstraint& p : correspondence.points)
+        (p.contour.rfind("lid_", 0) == 0 ? lids : lips).push_back(p);
+      job.lips = as_point_constraints(lips, capture_.cameras);
+      job.lids_2d = as_point_constraints(lids, capture_.cameras);
+      choices = correspondence.choices;
+      r.contour_choices = correspondence.report;
+      r.contour_iterations = round + 1;
+    }
+    r.times.constraints_ms += ms_since(stage);
+
+    stage = Clock::now();
+    std::vector<PointConstraint> step1 = weighted(job.markers, options_.fit.markers);
+    append(step1, weighted(job.bundles, options_.fit.bundles));
+    append(step1, weighted(job.lips, options_.fit.curves));
+    append(step1, weighted(job.lids_2d, options_.fit.curves));
+    // The warm start, smoothing target and depth reference are the previous frame's in every round.
+    BlendshapeFitResult next = fit_->fit(std::move(step1), state.weights, state.active, fit_options);
+    r.fit_iterations += next.iterations;
+    fit = std::move(next);
+    job.blend = rig_.evaluate(fit.weights);
+    reference = &job.blend;
+    r.times.fit_ms += ms_since(stage);
+  }
+  r.weights = fit.weights;
+
+  if (options_.contours && options_.correctives && options_.corrective.lids > 0.0) {
+    const Clock::time_point stage = Clock::now();
+    EyelidOptions lid_options;
+    lid_options.weight = 1.0;
+    job.lids_3d = as_point_constraints(eyelid_cornea_constraints(contour_setup_, desc_, capture_.cameras, frame,
+                                                                 job.blend, choices, lid_options, capture_file_));
+    r.times.constraints_ms += ms_since(stage);
+  }
+
+  state.started = true;
+  state.weights = fit.weights;
+  state.active = fit.active;
+  state.blend = job.blend;
+  state.choices = choices;
+  if (options_.fixed_contours && state.first_choices.empty()) state.first_choices = choices;
+}
+
+void ShotSolver::solve_step2(Step2Job& job) const {
+  FrameSolve& r = job.result;
+  if (r.carried) return;  // filled in frame order by solve()
+  const Clock::time_point start = Clock::now();
+  const auto c = static_cast<Eigen::Index>(corrective_vertices_.size());
+  r.corrective = Eigen::MatrixXd::Zero(c, 3);
+  r.mesh = job.blend;
+  if (corrective_) {
+    std::vector<PointConstraint> step2 = weighted(job.markers, options_.corrective.markers);
+    append(step2, weighted(job.bundles, options_.corrective.bundles));
+    append(step2, weighted(job.lips, options_.corrective.curves));
+    append(step2, weighted(job.lids_3d, options_.corrective.lids));
+    set_inverse_depths(step2, job.blend);
+    const Vertices dv = corrective_->solve(job.blend, step2);
+    for (Eigen::Index i = 0; i < c; ++i) r.corrective.row(i) = dv.row(corrective_vertices_[static_cast<size_t>(i)]);
+    r.mesh += dv;
+  }
+  r.times.corrective_ms = ms_since(start);
+
+  const Clock::time_point measure_start = Clock::now();
+  r.fit_residuals = measure(job, job.blend);
+  r.final_residuals = corrective_ ? measure(job, r.mesh) : r.fit_residuals;
+  r.times.measure_ms = ms_since(measure_start);
+}
+
+FrameResiduals ShotSolver::measure(const Step2Job& job, const Vertices& mesh) const {
+  const double mm = desc_.unit_m * 1000.0;
+  FrameResiduals out;
+  out.markers_px = summarize(job.markers, mesh, 1.0);
+  out.lip_curves_px = summarize(job.lips, mesh, 1.0);
+  out.lid_curves_px = summarize(job.lids_2d, mesh, 1.0);
+  out.lids_3d_mm = summarize(job.lids_3d, mesh, mm);
+  out.bundles_mm = summarize(job.bundles, mesh, mm);
+  out.holdout_px = summarize(job.holdout, mesh, 1.0);
+  return out;
+}
+
+void ShotSolver::solve(int first_frame, int last_frame, ShotState& state,
+                       const std::function<void(FrameSolve&)>& sink, int emit_from) {
+  if (first_frame > last_frame) return;
+  const size_t batch = options_.threads == 1 ? 1 : static_cast<size_t>(options_.threads) * 4;
+  std::vector<Step2Job> jobs;
+  for (long long first = first_frame; first <= last_frame; first += static_cast<long long>(batch)) {
+    const size_t count = static_cast<size_t>(std::min<long long>(static_cast<long long>(batch), last_frame - first + 1));
+    jobs.assign(count, Step2Job{});
+    for (size_t i = 0; i < count; ++i) {
+      const int number = static_cast<int>(first + static_cast<long long>(i));
+      const auto it = std::lower_bound(capture_.frames.begin(), capture_.frames.end(), number,
+                                       [](const CaptureFrame& f, int n) { return f.frame < n; });
+      CaptureFrame untracked;
+      untracked.frame = number;
+      solve_step1(it != capture_.frames.end() && it->frame == number ? *it : untracked, state, jobs[i]);
+    }
+
+    if (options_.threads == 1 || count == 1) {
+      for (Step2Job& job : jobs) solve_step2(job);
+    } else {
+      std::atomic<size_t> next{0};
+      auto worker = [&] {
+        for (size_t i = next++; i < count; i = next++) solve_step2(jobs[i]);
+      };
+      std::vector<std::thread> pool;
+      const size_t n = std::min(count, static_cast<size_t>(options_.threads));
+      for (size_t t = 1; t < n; ++t) pool.emplace_back(worker);
+      worker();
+      for (std::thread& t : pool) t.join();
+    }
+
+    for (size_t i = 0; i < count; ++i) {
+      FrameSolve& r = jobs[i].result;
+      if (r.carried) {
+        r.corrective = state.corrective;
+        r.mesh = jobs[i].blend;
+        for (Eigen::Index k = 0; k < r.corrective.rows(); ++k)
+          r.mesh.row(corrective_vertices_[static_cast<size_t>(k)]) += r.corrective.row(k);
+        r.final_residuals.holdout_px = summarize(jobs[i].holdout, r.mesh, 1.0);
+        r.fit_residuals.holdout_px = r.final_residuals.holdout_px;
+      }
+      state.corrective = r.corrective;
+      if (r.frame >= emit_from) sink(r);
+    }
+  }
+}
+
+}  // namespace oris

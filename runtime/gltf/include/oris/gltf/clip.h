@@ -1,0 +1,57 @@
+// The performance clip: one .glb holding the actor mesh with its blendshapes as morph targets, the
+// solved weights as a glTF animation, and the per-frame correctives (spec: issue 5's layout).
+//
+// Layout written by encode_clip_glb:
+//   - node `node_name` ("actor") with mesh `node_name`: the neutral POSITION, NORMAL and indices, one
+//     float POSITION morph target per rig shape, mesh.extras.targetNames, mesh.extras.oris_unit_m = 1;
+//   - animation "performance": one channel, path "weights" on that node, LINEAR sampler; input times
+//     (start_frame + i - time_origin_frame) / fps seconds, output frame_count x #targets floats;
+//   - correctives in the vendor extension ORIS_corrective_deltas on the node (listed in extensionsUsed,
+//     never in extensionsRequired): {"version": 1, "codec": "raw", "vertices": accessor (uint32 SCALAR,
+//     increasing), "deltas": accessor (float VEC3, frame_count x #vertices, frame-major)};
+//   - root extras.oris_clip: {"version", "fps", "time_origin_frame", "start_frame", "frame_count",
+//     "unit_m": 1, "provenance": <provenance_json>}.
+// Everything is in metres. Standard library only in this header.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "oris/gltf/gltf_mesh.h"
+
+namespace oris::gltf {
+
+// Per-frame corrective deltas on a fixed set of vertices, uncompressed ("raw" codec).
+struct ClipCorrectives {
+  std::vector<uint32_t> vertices;  // #C vertex indices the corrective may move, strictly increasing, < #V
+  std::vector<float> deltas;       // frame_count x #C x 3, metres, frame-major
+};
+
+struct Clip {
+  std::string node_name = "actor";
+  GltfMesh mesh;                    // positions and target deltas in metres; mesh.unit_m is written as 1
+  double fps = 30.0;                // samples per second, > 0
+  int time_origin_frame = 0;        // the capture's first frame number: time 0
+  int start_frame = 0;              // capture frame number of sample 0 (a chunk starts later)
+  int frame_count = 0;              // samples, >= 1
+  std::vector<float> weights;       // frame_count x #targets, frame-major
+  std::optional<ClipCorrectives> correctives;
+  std::string provenance_json = "{}";  // a JSON object: rig, capture, solve options (kept verbatim)
+};
+
+// The clip as .glb bytes. Throws GltfError (file "clip") when it is inconsistent: sizes, fps <= 0,
+// frame_count < 1, corrective vertices not increasing or >= #V, a non-finite value, provenance_json not
+// a JSON object.
+std::string encode_clip_glb(const Clip& clip);
+
+// Reads a clip written by encode_clip_glb (or by another tool keeping that layout): the node called
+// `node_name` (empty: the node carrying ORIS_corrective_deltas, else the first node with a mesh whose
+// weights the animation "performance" drives). Every count, accessor and byte range is checked
+// against what the file holds; a malformed or hostile file throws GltfError naming the file and field.
+Clip read_clip(const std::string& path, const std::string& node_name = "");
+Clip read_clip_from_memory(const std::string& bytes, const std::string& path_for_errors,
+                           const std::string& node_name = "");
+
+}  // namespace oris::gltf
