@@ -23,7 +23,7 @@
 
 namespace {
 
-using oris::CorrectiveConstraint;
+using oris::PointConstraint;
 using oris::Vertices;
 
 struct Frame {
@@ -32,7 +32,7 @@ struct Frame {
   std::vector<int> hint;
   std::vector<int> mouth, mouth_border;
   Vertices blend;
-  std::vector<CorrectiveConstraint> constraints;
+  std::vector<PointConstraint> constraints;
   int curve_points = 0;
 };
 
@@ -71,10 +71,10 @@ Frame* make_frame(oris::BlendshapeRig rig, oris::RigDescription desc) {
     Eigen::Vector3d x = Eigen::Vector3d::Zero();
     for (int k = 0; k < 3; ++k) x += m.weights[static_cast<size_t>(k)] * s->blend.row(m.vertices[static_cast<size_t>(k)]).transpose();
     for (const oris::Camera& cam : cameras)
-      s->constraints.push_back(CorrectiveConstraint::pixel_at(m.vertices, m.weights, 3, cam.projection,
-                                                              oris::project(cam.projection, x) + Eigen::Vector2d(px(rng), px(rng)), w.markers));
+      s->constraints.push_back(oris::pixel_constraint(m.vertices, m.weights, oris::project(cam.projection, x) + Eigen::Vector2d(px(rng), px(rng)),
+                                                      cam.projection, w.markers));
     if (i < 60)
-      s->constraints.push_back(CorrectiveConstraint::point_at(m.vertices, m.weights, 3, x + Eigen::Vector3d(pt(rng), pt(rng), pt(rng)), w.bundles));
+      s->constraints.push_back(oris::point_constraint(m.vertices, m.weights, x + Eigen::Vector3d(pt(rng), pt(rng), pt(rng)), w.bundles));
   }
   for (const auto& [name, contour] : s->desc.contours) {
     const std::vector<int>& chain = contour.candidates.front().vertices;
@@ -82,11 +82,11 @@ Frame* make_frame(oris::BlendshapeRig rig, oris::RigDescription desc) {
       const Eigen::Vector3d x = s->blend.row(chain[i]).transpose();
       ++s->curve_points;
       if (!contour.eye.empty()) {
-        s->constraints.push_back(CorrectiveConstraint::point_at({chain[i], 0, 0}, {1.0, 0, 0}, 1, x + Eigen::Vector3d(pt(rng), pt(rng), pt(rng)), w.lids));
+        s->constraints.push_back(oris::point_constraint({chain[i], 0, 0}, {1.0, 0, 0}, x + Eigen::Vector3d(pt(rng), pt(rng), pt(rng)), w.lids));
       } else {
         const oris::Camera& cam = cameras[i % cameras.size()];
-        s->constraints.push_back(CorrectiveConstraint::pixel_at({chain[i], 0, 0}, {1.0, 0, 0}, 1, cam.projection,
-                                                                oris::project(cam.projection, x) + Eigen::Vector2d(px(rng), px(rng)), w.curves));
+        s->constraints.push_back(oris::pixel_constraint({chain[i], 0, 0}, {1.0, 0, 0}, oris::project(cam.projection, x) + Eigen::Vector2d(px(rng), px(rng)),
+                                                        cam.projection, w.curves));
       }
     }
   }

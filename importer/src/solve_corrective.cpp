@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <queue>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -40,43 +41,6 @@ void add_kron_i3(const Eigen::SparseMatrix<double>& a, Eigen::Index row_offset, 
 }
 
 }  // namespace
-
-CorrectiveConstraint CorrectiveConstraint::pixel_at(const std::array<int, 3>& v, const std::array<double, 3>& w, int count,
-                                                    const Projection& P, const Eigen::Vector2d& pixel, double omega) {
-  CorrectiveConstraint c;
-  c.vertices = v;
-  c.weights = w;
-  c.count = count;
-  c.is_pixel = true;
-  c.projection = P;
-  c.pixel = pixel;
-  c.omega = omega;
-  return c;
-}
-
-CorrectiveConstraint CorrectiveConstraint::point_at(const std::array<int, 3>& v, const std::array<double, 3>& w, int count,
-                                                    const Eigen::Vector3d& target, double omega) {
-  CorrectiveConstraint c;
-  c.vertices = v;
-  c.weights = w;
-  c.count = count;
-  c.target = target;
-  c.omega = omega;
-  return c;
-}
-
-std::vector<CorrectiveConstraint> corrective_constraints(const std::vector<PointConstraint>& constraints) {
-  std::vector<CorrectiveConstraint> out;
-  out.reserve(constraints.size());
-  for (const PointConstraint& c : constraints) {
-    if (c.target == PointTarget::pixel)
-      out.push_back(CorrectiveConstraint::pixel_at(c.vertices, c.weights, 3, c.projection, c.pixel,
-                                                   c.omega * c.inverse_depth * c.inverse_depth));
-    else
-      out.push_back(CorrectiveConstraint::point_at(c.vertices, c.weights, 3, c.point, c.omega));
-  }
-  return out;
-}
 
 CorrectiveSolver::~CorrectiveSolver() = default;
 
@@ -145,11 +109,8 @@ CorrectiveSolver::CorrectiveSolver(const Vertices& neutral, const Triangles& tri
   if (free_n > 0 && factor_.info() != Eigen::Success)
     throw InputError(kWho, "corrective_vertices", "expected a corrective mesh whose Laplacian can be factored");
   slot_of_.assign(static_cast<size_t>(free_n), -1);
-
-  std::vector<int> hint;
-  for (int v : checked_set(constrained_hint, vertex_count_, "constrained_hint"))
-    if (free_index_[static_cast<size_t>(v)] >= 0) hint.push_back(free_index_[static_cast<size_t>(v)]);
-  cache_vertices(hint);
+  checked_set(constrained_hint, vertex_count_, "constrained_hint");  // names the constructor's argument on error
+  prepare(constrained_hint);
 }
 
 Eigen::SparseMatrix<double> CorrectiveSolver::stacked_regularizer() const {
@@ -165,13 +126,12 @@ Eigen::SparseMatrix<double> CorrectiveSolver::stacked_regularizer() const {
   return stacked;
 }
 
-void CorrectiveSolver::cache_vertices(const std::vector<int>& free_indices) {
-  std::vector<int> fresh;
-  for (int f : free_indices)
-    if (slot_of_[static_cast<size_t>(f)] < 0) {
-      slot_of_[static_cast<size_t>(f)] = -2;  // marks it taken (duplicates in the list)
-      fresh.push_back(f);
-    }
+void CorrectiveSolver::prepare(const std::vector<int>& mesh_vertices) {
+  std::vector<int> fresh;  // free indices not cached yet
+  for (int v : checked_set(mesh_vertices, vertex_count_, "mesh_vertices")) {
+    const int f = free_index_[static_cast<size_t>(v)];
+    if (f >= 0 && slot_of_[static_cast<size_t>(f)] < 0) fresh.push_back(f);
+  }
   if (fresh.empty()) return;
   const Eigen::Index old_size = static_cast<Eigen::Index>(slot_vertex_.size());
   for (int f : fresh) {
@@ -199,50 +159,43 @@ void CorrectiveSolver::cache_vertices(const std::vector<int>& free_indices) {
 }
 
 std::vector<CorrectiveSolver::Row> CorrectiveSolver::rows_of(const Vertices& blend,
-                                                             const std::vector<CorrectiveConstraint>& constraints) const {
+                                                             const std::vector<PointConstraint>& constraints) const {
   if (blend.rows() != vertex_count_)
     throw InputError(kWho, "blend", "expected " + std::to_string(vertex_count_) + " vertices, got " + std::to_string(blend.rows()));
   std::vector<Row> rows;
   rows.reserve(constraints.size() * 3);
   for (size_t i = 0; i < constraints.size(); ++i) {
-    const CorrectiveConstraint& c = constraints[i];
+    const PointConstraint& c = constraints[i];
     const std::string path = "constraints[" + std::to_string(i) + "]";
-    if (c.count < 1 || c.count > 3) throw InputError(kWho, path + ".count", "expected 1 to 3 vertices");
     if (!(c.omega >= 0.0) || !std::isfinite(c.omega))
       throw InputError(kWho, path + ".omega", "expected a finite weight >= 0, got " + message_number(c.omega));
+    if (c.target == PointTarget::pixel && !std::isfinite(c.inverse_depth))
+      throw InputError(kWho, path + ".inverse_depth", "expected a finite row scale, got " + message_number(c.inverse_depth));
     Row row;
-    Eigen::Vector3d x0 = Eigen::Vector3d::Zero();  // the surface point on V_blend
-    for (int k = 0; k < c.count; ++k) {
+    Eigen::Vector3d x0 = Eigen::Vector3d::Zero();  // the skin point on V_blend
+    for (int k = 0; k < 3; ++k) {
+      const double w = c.weights[static_cast<size_t>(k)];
+      if (w == 0.0) continue;  // unused slot
       const int v = c.vertices[static_cast<size_t>(k)];
       if (v < 0 || v >= vertex_count_)
         throw InputError(kWho, path + ".vertices[" + std::to_string(k) + "]",
                          "expected a vertex index in [0, " + std::to_string(vertex_count_) + ")");
-      const double w = c.weights[static_cast<size_t>(k)];
       x0 += w * blend.row(v).transpose();
       const int f = free_index_[static_cast<size_t>(v)];
-      if (f < 0 || w == 0.0) continue;
+      if (f < 0) continue;
       int j = 0;
       while (j < row.count && row.free[static_cast<size_t>(j)] != f) ++j;
       if (j == row.count) row.free[static_cast<size_t>(row.count++)] = f;
       row.beta[static_cast<size_t>(j)] += w;
     }
     if (row.count == 0 || c.omega == 0.0) continue;  // nothing free: a constant of the energy
-    row.omega = c.omega;
-    if (c.is_pixel) {
-      // Eq. 1: m P_2 . [x; 1] - P_r . [x; 1] = q . x + const.
-      for (int r = 0; r < 2; ++r) {
-        const double m = c.pixel[r];
-        row.q = m * c.projection.row(2).head<3>().transpose() - c.projection.row(r).head<3>().transpose();
-        const double constant = m * c.projection(2, 3) - c.projection(r, 3);
-        row.b = -(constant + row.q.dot(x0));
-        rows.push_back(row);
-      }
-    } else {
-      for (int r = 0; r < 3; ++r) {
-        row.q = Eigen::Vector3d::Unit(r);
-        row.b = c.target[r] - x0[r];
-        rows.push_back(row);
-      }
+    // constraint_rows: residual = a x + c, weight and pixel row scale folded in (sqrt(omega) * inverse_depth).
+    const ConstraintRows cr = constraint_rows(c);
+    const Eigen::Vector3d residual0 = cr.a * x0 + cr.c;  // at dV = 0
+    for (int r = 0; r < cr.rows; ++r) {
+      row.q = cr.a.row(r).transpose();
+      row.b = -residual0[r];
+      rows.push_back(row);
     }
   }
   return rows;
@@ -254,11 +207,11 @@ Vertices CorrectiveSolver::scatter(const Eigen::MatrixXd& free_dv) const {
   return dv;
 }
 
-Vertices CorrectiveSolver::solve(const Vertices& blend, const std::vector<CorrectiveConstraint>& constraints) {
+Vertices CorrectiveSolver::solve(const Vertices& blend, const std::vector<PointConstraint>& constraints) const {
   const std::vector<Row> rows = rows_of(blend, constraints);
   if (rows.empty()) return Vertices::Zero(vertex_count_, 3);
   // Merge the rows on one surface point (same free vertices and weights): their energy is
-  // x^T A x - 2 g^T x + const, A = sum omega q q^T (3 x 3), g = sum omega b q; re-expressed as <= 3 unit-weight
+  // x^T A x - 2 g^T x + const, A = sum q q^T (3 x 3), g = sum b q; re-expressed as <= 3 unit-weight
   // rows sqrt(lambda) u . x = (u . g) / sqrt(lambda) over A's eigenpairs with lambda > 0.
   struct Point {
     std::array<int, 3> slot{};
@@ -269,7 +222,6 @@ Vertices CorrectiveSolver::solve(const Vertices& blend, const std::vector<Correc
   };
   std::map<std::vector<std::pair<int, double>>, size_t> point_of;
   std::vector<Point> points;
-  std::vector<int> touched;
   for (const Row& row : rows) {
     std::vector<std::pair<int, double>> key;
     for (int k = 0; k < row.count; ++k) key.emplace_back(row.free[static_cast<size_t>(k)], row.beta[static_cast<size_t>(k)]);
@@ -279,19 +231,20 @@ Vertices CorrectiveSolver::solve(const Vertices& blend, const std::vector<Correc
       Point p;
       p.count = row.count;
       for (int k = 0; k < row.count; ++k) {
-        p.slot[static_cast<size_t>(k)] = key[static_cast<size_t>(k)].first;  // free index for now
+        const int f = key[static_cast<size_t>(k)].first;
+        const int slot = slot_of_[static_cast<size_t>(f)];
+        if (slot < 0)
+          throw std::logic_error("CorrectiveSolver::solve: free vertex " + std::to_string(free_vertices_[static_cast<size_t>(f)]) +
+                                 " is not cached; prepare() it (or pass it in constrained_hint) before solving");
+        p.slot[static_cast<size_t>(k)] = slot;
         p.beta[static_cast<size_t>(k)] = key[static_cast<size_t>(k)].second;
-        touched.push_back(key[static_cast<size_t>(k)].first);
       }
       points.push_back(p);
     }
     Point& p = points[it->second];
-    p.a += row.omega * row.q * row.q.transpose();
-    p.g += row.omega * row.b * row.q;
+    p.a += row.q * row.q.transpose();
+    p.g += row.b * row.q;
   }
-  cache_vertices(touched);
-  for (Point& p : points)
-    for (int k = 0; k < p.count; ++k) p.slot[static_cast<size_t>(k)] = slot_of_[static_cast<size_t>(p.slot[static_cast<size_t>(k)])];
 
   std::vector<int> row_point;        // reduced row -> point
   std::vector<Eigen::Vector3d> row_r;  // reduced row direction r_i
@@ -351,7 +304,7 @@ Vertices CorrectiveSolver::solve(const Vertices& blend, const std::vector<Correc
   return scatter(factor_.solve(rhs));
 }
 
-Vertices CorrectiveSolver::solve_direct(const Vertices& blend, const std::vector<CorrectiveConstraint>& constraints) const {
+Vertices CorrectiveSolver::solve_direct(const Vertices& blend, const std::vector<PointConstraint>& constraints) const {
   const std::vector<Row> rows = rows_of(blend, constraints);
   if (rows.empty()) return Vertices::Zero(vertex_count_, 3);
   const Eigen::Index n = 3 * static_cast<Eigen::Index>(free_count());
@@ -363,11 +316,11 @@ Vertices CorrectiveSolver::solve_direct(const Vertices& blend, const std::vector
       for (int c = 0; c < 3; ++c) {
         const Eigen::Index ia = 3 * row.free[static_cast<size_t>(a)] + c;
         const double ua = row.beta[static_cast<size_t>(a)] * row.q[c];
-        rhs[ia] += row.omega * ua * row.b;
+        rhs[ia] += ua * row.b;
         for (int b = 0; b < row.count; ++b)
           for (int d = 0; d < 3; ++d)
             entries.emplace_back(ia, 3 * row.free[static_cast<size_t>(b)] + d,
-                                 row.omega * ua * row.beta[static_cast<size_t>(b)] * row.q[d]);
+                                 ua * row.beta[static_cast<size_t>(b)] * row.q[d]);
       }
   Eigen::SparseMatrix<double> normal(n, n);
   normal.setFromTriplets(entries.begin(), entries.end());
@@ -377,7 +330,7 @@ Vertices CorrectiveSolver::solve_direct(const Vertices& blend, const std::vector
   return scatter(Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(x.data(), free_count(), 3));
 }
 
-Vertices CorrectiveSolver::solve_qr(const Vertices& blend, const std::vector<CorrectiveConstraint>& constraints) const {
+Vertices CorrectiveSolver::solve_qr(const Vertices& blend, const std::vector<PointConstraint>& constraints) const {
   const std::vector<Row> rows = rows_of(blend, constraints);
   if (rows.empty()) return Vertices::Zero(vertex_count_, 3);
   const Eigen::SparseMatrix<double> regularizer = stacked_regularizer();
@@ -388,12 +341,11 @@ Vertices CorrectiveSolver::solve_qr(const Vertices& blend, const std::vector<Cor
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(first_row + static_cast<Eigen::Index>(rows.size()));
   for (size_t i = 0; i < rows.size(); ++i) {
     const Row& row = rows[i];
-    const double s = std::sqrt(row.omega);
     const Eigen::Index r = first_row + static_cast<Eigen::Index>(i);
-    rhs[r] = s * row.b;
+    rhs[r] = row.b;
     for (int a = 0; a < row.count; ++a)
       for (int c = 0; c < 3; ++c)
-        entries.emplace_back(r, 3 * row.free[static_cast<size_t>(a)] + c, s * row.beta[static_cast<size_t>(a)] * row.q[c]);
+        entries.emplace_back(r, 3 * row.free[static_cast<size_t>(a)] + c, row.beta[static_cast<size_t>(a)] * row.q[c]);
   }
   Eigen::SparseMatrix<double> stacked(rhs.size(), n);
   stacked.setFromTriplets(entries.begin(), entries.end());

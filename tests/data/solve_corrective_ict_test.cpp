@@ -22,12 +22,12 @@ TEST(SolveCorrectiveIct, FastSolveMatchesDirectLdltAndHoldsTheBorder) {
   // Every marker pulled towards a point 1 mm (0.1 rig units) off its neutral position, in a random direction.
   std::mt19937 rng(4);
   std::normal_distribution<double> normal;
-  std::vector<oris::CorrectiveConstraint> constraints;
+  std::vector<oris::PointConstraint> constraints;
   for (const auto& m : desc.markers) {
     Eigen::Vector3d x = Eigen::Vector3d::Zero();
     for (int k = 0; k < 3; ++k) x += m.weights[static_cast<size_t>(k)] * loaded.rig.neutral.row(m.vertices[static_cast<size_t>(k)]).transpose();
     const Eigen::Vector3d direction = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
-    constraints.push_back(oris::CorrectiveConstraint::point_at(m.vertices, m.weights, 3, x + 0.1 * direction, 1.0));
+    constraints.push_back(oris::point_constraint(m.vertices, m.weights, x + 0.1 * direction, 1.0));
   }
   ASSERT_GT(constraints.size(), 20u);
   const oris::Vertices fast = solver.solve(loaded.rig.neutral, constraints);

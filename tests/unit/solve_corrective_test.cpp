@@ -1,12 +1,16 @@
 // Step 2, the out-of-subspace corrective: the fast (Woodbury) solve reaches the same minimizer as a direct
 // sparse LDLT and the paper's SparseQR; zero offsets when nothing asks for one; fixed vertices held; a
-// single pull decays with distance.
+// single pull decays with distance; a pixel constraint's inverse_depth scales its energy by its square;
+// solve() needs prepare()d vertices and gives bit-identical results from concurrent threads.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <queue>
 #include <random>
 #include <set>
+#include <stdexcept>
+#include <thread>
 
 #include "oris/importer/input_error.h"
 #include "oris/importer/procedural_face.h"
@@ -16,7 +20,7 @@
 
 namespace {
 
-using oris::CorrectiveConstraint;
+using oris::PointConstraint;
 using oris::Vertices;
 
 struct Scene {
@@ -51,21 +55,21 @@ Eigen::Vector3d surface_point(const Vertices& v, const oris::MarkerPoint& m) {
 
 // Markers seen by both cameras (pixels off by up to `pixel_noise`), bundles on the first 60 markers (off
 // by up to `point_noise` rig units), lip curve points (pixels) and lid points (3D) on candidate vertices.
-std::vector<CorrectiveConstraint> constraints_on(const Scene& s, const Vertices& v, double pixel_noise, double point_noise,
+std::vector<PointConstraint> constraints_on(const Scene& s, const Vertices& v, double pixel_noise, double point_noise,
                                                  unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> px(-pixel_noise, pixel_noise), pt(-point_noise, point_noise);
   const oris::CorrectiveWeights w;
-  std::vector<CorrectiveConstraint> out;
+  std::vector<PointConstraint> out;
   const size_t markers = std::min<size_t>(100, s.desc.markers.size());
   for (size_t i = 0; i < markers; ++i) {
     const oris::MarkerPoint& m = s.desc.markers[i];
     const Eigen::Vector3d x = surface_point(v, m);
     for (const oris::Camera& cam : s.cameras)
-      out.push_back(CorrectiveConstraint::pixel_at(m.vertices, m.weights, 3, cam.projection,
-                                                   oris::project(cam.projection, x) + Eigen::Vector2d(px(rng), px(rng)), w.markers));
+      out.push_back(oris::pixel_constraint(m.vertices, m.weights, oris::project(cam.projection, x) + Eigen::Vector2d(px(rng), px(rng)),
+                                           cam.projection, w.markers));
     if (i < 60)
-      out.push_back(CorrectiveConstraint::point_at(m.vertices, m.weights, 3, x + Eigen::Vector3d(pt(rng), pt(rng), pt(rng)), w.bundles));
+      out.push_back(oris::point_constraint(m.vertices, m.weights, x + Eigen::Vector3d(pt(rng), pt(rng), pt(rng)), w.bundles));
   }
   for (const auto& [name, contour] : s.desc.contours) {
     const std::vector<int>& chain = contour.candidates.front().vertices;
@@ -74,11 +78,11 @@ std::vector<CorrectiveConstraint> constraints_on(const Scene& s, const Vertices&
       const int vertex = chain[i];
       const Eigen::Vector3d x = v.row(vertex).transpose();
       if (lid) {
-        out.push_back(CorrectiveConstraint::point_at({vertex, 0, 0}, {1.0, 0, 0}, 1, x + Eigen::Vector3d(pt(rng), pt(rng), pt(rng)), w.lids));
+        out.push_back(oris::point_constraint({vertex, 0, 0}, {1.0, 0, 0}, x + Eigen::Vector3d(pt(rng), pt(rng), pt(rng)), w.lids));
       } else {
         const oris::Camera& cam = s.cameras[i % s.cameras.size()];
-        out.push_back(CorrectiveConstraint::pixel_at({vertex, 0, 0}, {1.0, 0, 0}, 1, cam.projection,
-                                                     oris::project(cam.projection, x) + Eigen::Vector2d(px(rng), px(rng)), w.curves));
+        out.push_back(oris::pixel_constraint({vertex, 0, 0}, {1.0, 0, 0}, oris::project(cam.projection, x) + Eigen::Vector2d(px(rng), px(rng)),
+                                             cam.projection, w.curves));
       }
     }
   }
@@ -98,7 +102,7 @@ double relative(const Vertices& a, const Vertices& b) { return (a - b).norm() / 
 TEST(SolveCorrective, FastSolveMatchesDirectLdlt) {
   Scene& s = scene();
   const Vertices blend = blend_of(s, 1);
-  const std::vector<CorrectiveConstraint> constraints = constraints_on(s, blend, 3.0, 0.1, 2);
+  const std::vector<PointConstraint> constraints = constraints_on(s, blend, 3.0, 0.1, 2);
   EXPECT_GT(constraints.size(), 300u);
   const Vertices fast = s.solver->solve(blend, constraints);
   const Vertices direct = s.solver->solve_direct(blend, constraints);
@@ -122,7 +126,7 @@ TEST(SolveCorrective, FastSolveMatchesDirectLdltAndSparseQrOnTheMouth) {
   ASSERT_FALSE(border.empty());
   oris::CorrectiveSolver solver(s.rig.neutral, s.rig.triangles, mouth, {border.begin(), border.end()}, 1.0, s.hint);
   const Vertices blend = blend_of(s, 11);
-  const std::vector<CorrectiveConstraint> constraints = constraints_on(s, blend, 3.0, 0.1, 12);
+  const std::vector<PointConstraint> constraints = constraints_on(s, blend, 3.0, 0.1, 12);
   const Vertices fast = solver.solve(blend, constraints);
   const Vertices direct = solver.solve_direct(blend, constraints);
   const Vertices qr = solver.solve_qr(blend, constraints);
@@ -133,23 +137,26 @@ TEST(SolveCorrective, FastSolveMatchesDirectLdltAndSparseQrOnTheMouth) {
 }
 
 TEST(SolveCorrective, FastSolveMatchesDirectOnVerticesOutsideTheHint) {
-  // Constraints on random triangles the constructor did not precompute: the cache grows on demand.
+  // Constraints on random triangles the constructor did not precompute: prepare() grows the cache.
   Scene& s = scene();
   const Vertices blend = blend_of(s, 5);
   std::mt19937 rng(9);
   std::uniform_int_distribution<Eigen::Index> tri(0, s.rig.triangles.rows() - 1);
-  std::vector<CorrectiveConstraint> constraints;
+  std::vector<PointConstraint> constraints;
   for (int i = 0; i < 40; ++i) {
     const Eigen::Index t = tri(rng);
     const std::array<int, 3> v{s.rig.triangles(t, 0), s.rig.triangles(t, 1), s.rig.triangles(t, 2)};
     const std::array<double, 3> w{0.2, 0.3, 0.5};
     Eigen::Vector3d x = Eigen::Vector3d::Zero();
     for (int k = 0; k < 3; ++k) x += w[static_cast<size_t>(k)] * blend.row(v[static_cast<size_t>(k)]).transpose();
-    constraints.push_back(CorrectiveConstraint::point_at(v, w, 3, x + Eigen::Vector3d(0.05, -0.02, 0.03), 1.0));
+    constraints.push_back(oris::point_constraint(v, w, x + Eigen::Vector3d(0.05, -0.02, 0.03), 1.0));
   }
+  std::vector<int> touched;
+  for (const PointConstraint& c : constraints) touched.insert(touched.end(), c.vertices.begin(), c.vertices.end());
   const int before = s.solver->cached_count();
-  const Vertices fast = s.solver->solve(blend, constraints);
+  s.solver->prepare(touched);
   EXPECT_GE(s.solver->cached_count(), before);
+  const Vertices fast = s.solver->solve(blend, constraints);
   const Vertices direct = s.solver->solve_direct(blend, constraints);
   ASSERT_GT(direct.norm(), 1e-4);
   EXPECT_LT(relative(fast, direct), 1e-6);
@@ -165,7 +172,7 @@ TEST(SolveCorrective, NoConstraintsGiveZero) {
 TEST(SolveCorrective, ConstraintsAlreadySatisfiedGiveZero) {
   Scene& s = scene();
   const Vertices blend = blend_of(s, 4);
-  const std::vector<CorrectiveConstraint> constraints = constraints_on(s, blend, 0.0, 0.0, 5);
+  const std::vector<PointConstraint> constraints = constraints_on(s, blend, 0.0, 0.0, 5);
   EXPECT_LT(s.solver->solve(blend, constraints).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT(s.solver->solve_direct(blend, constraints).cwiseAbs().maxCoeff(), 1e-9);
 }
@@ -194,7 +201,7 @@ TEST(SolveCorrective, SinglePullMovesItsVertexAndDecaysAlongAPathAway) {
   const int pulled = lip[lip.size() / 2];
   const Eigen::Vector3d offset(0.0, 0.0, 0.3);  // rig units (3 mm)
   const Vertices dv = s.solver->solve(
-      blend, {CorrectiveConstraint::point_at({pulled, 0, 0}, {1.0, 0, 0}, 1, blend.row(pulled).transpose() + offset, 1.0)});
+      blend, {oris::point_constraint({pulled, 0, 0}, {1.0, 0, 0}, blend.row(pulled).transpose() + offset, 1.0)});
   const Eigen::Vector3d moved = dv.row(pulled).transpose();
   EXPECT_GT(moved.dot(offset), 0.0);
   EXPECT_LT((moved - offset).norm(), offset.norm());
@@ -237,10 +244,10 @@ TEST(SolveCorrective, PieceWithoutFixedVertexIsDampedAndStillExact) {
   v << 0, 0, 0, 1, 0, 0, 0, 1, 0, 5, 0, 0, 6, 0, 0, 5, 1, 0;
   oris::Triangles f(2, 3);
   f << 0, 1, 2, 3, 4, 5;
-  oris::CorrectiveSolver solver(v, f, {}, {0}, 1.0);
-  const std::vector<CorrectiveConstraint> c = {
-      CorrectiveConstraint::point_at({1, 2, 0}, {0.5, 0.5, 0}, 2, Eigen::Vector3d(0.5, 0.5, 0.4), 1.0),
-      CorrectiveConstraint::point_at({4, 0, 0}, {1.0, 0, 0}, 1, Eigen::Vector3d(6, 0, 1), 1.0)};
+  oris::CorrectiveSolver solver(v, f, {}, {0}, 1.0, {1, 2, 4});
+  const std::vector<PointConstraint> c = {
+      oris::point_constraint({1, 2, 0}, {0.5, 0.5, 0}, Eigen::Vector3d(0.5, 0.5, 0.4), 1.0),
+      oris::point_constraint({4, 0, 0}, {1.0, 0, 0}, Eigen::Vector3d(6, 0, 1), 1.0)};
   const Vertices fast = solver.solve(v, c), direct = solver.solve_direct(v, c), qr = solver.solve_qr(v, c);
   EXPECT_TRUE(fast.allFinite());
   EXPECT_LT(relative(fast, direct), 1e-6);
@@ -249,30 +256,81 @@ TEST(SolveCorrective, PieceWithoutFixedVertexIsDampedAndStillExact) {
   EXPECT_GT(fast(4, 2), 0.5);  // the floating triangle follows its pull
 }
 
-TEST(SolveCorrective, StepOneConstraintsConvertToTheSameRows) {
+TEST(SolveCorrective, InverseDepthScalesAPixelConstraintsEnergyByItsSquare) {
+  // omega |d r|^2 = (omega d^2) |r|^2: the same minimizer. A 3D constraint ignores inverse_depth.
   Scene& s = scene();
   const Vertices blend = blend_of(s, 21);
   const oris::MarkerPoint& m = s.desc.markers.front();
   const oris::Projection& P = s.cameras.front().projection;
   const Eigen::Vector2d pixel = oris::project(P, surface_point(blend, m)) + Eigen::Vector2d(4.0, -3.0);
-  oris::PointConstraint step1;
-  step1.vertices = m.vertices;
-  step1.weights = m.weights;
-  step1.target = oris::PointTarget::pixel;
-  step1.pixel = pixel;
-  step1.projection = P;
-  step1.omega = 0.5;
-  step1.inverse_depth = 0.1;  // rows x 0.1: energy x 0.01
-  oris::PointConstraint bundle = step1;
-  bundle.target = oris::PointTarget::point3d;
-  bundle.point = surface_point(blend, m) + Eigen::Vector3d(0.1, 0.0, 0.0);
-  const std::vector<CorrectiveConstraint> converted = oris::corrective_constraints({step1, bundle});
-  const std::vector<CorrectiveConstraint> by_hand = {
-      CorrectiveConstraint::pixel_at(m.vertices, m.weights, 3, P, pixel, 0.5 * 0.01),
-      CorrectiveConstraint::point_at(m.vertices, m.weights, 3, bundle.point, 0.5)};
-  const Vertices a = s.solver->solve(blend, converted), b = s.solver->solve_direct(blend, by_hand);
+  PointConstraint scaled = oris::pixel_constraint(m.vertices, m.weights, pixel, P, 0.5);
+  scaled.inverse_depth = 0.1;
+  const PointConstraint folded = oris::pixel_constraint(m.vertices, m.weights, pixel, P, 0.5 * 0.1 * 0.1);
+  PointConstraint bundle = oris::point_constraint(m.vertices, m.weights, surface_point(blend, m) + Eigen::Vector3d(0.1, 0, 0), 0.5);
+  PointConstraint bundle_with_depth = bundle;
+  bundle_with_depth.inverse_depth = 7.0;
+  const Vertices a = s.solver->solve(blend, {scaled, bundle_with_depth});
+  const Vertices b = s.solver->solve(blend, {folded, bundle});
+  const Vertices b_direct = s.solver->solve_direct(blend, {folded, bundle});
   ASSERT_GT(b.norm(), 1e-4);
-  EXPECT_LT(relative(a, b), 1e-6);
+  EXPECT_LT(relative(a, b), 1e-9);
+  EXPECT_LT(relative(a, b_direct), 1e-6);
+  // And the depth matters: alone, the pixel row with energy weight 0.5 pulls further than with 0.5 x 0.01.
+  const Vertices unscaled = s.solver->solve(blend, {oris::pixel_constraint(m.vertices, m.weights, pixel, P, 0.5)});
+  EXPECT_GT(unscaled.norm(), (1.0 + 1e-6) * s.solver->solve(blend, {scaled}).norm());
+}
+
+TEST(SolveCorrective, SolveNeedsPreparedVertices) {
+  // A strip of two triangles, vertex 0 fixed, nothing cached at construction.
+  Vertices v(4, 3);
+  v << 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0;
+  oris::Triangles f(2, 3);
+  f << 0, 1, 2, 1, 3, 2;
+  oris::CorrectiveSolver solver(v, f, {}, {0}, 1.0);
+  EXPECT_EQ(solver.cached_count(), 0);
+  const std::vector<PointConstraint> c = {oris::point_constraint({3, 0, 0}, {1.0, 0, 0}, Eigen::Vector3d(1, 1, 0.5), 1.0)};
+  try {
+    (void)solver.solve(v, c);
+    ADD_FAILURE() << "expected std::logic_error";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("prepare"), std::string::npos) << e.what();
+  }
+  solver.prepare({0, 0});  // fixed: ignored
+  EXPECT_EQ(solver.cached_count(), 0);
+  EXPECT_THROW((void)solver.solve(v, c), std::logic_error);
+  solver.prepare({3, 3});
+  EXPECT_EQ(solver.cached_count(), 1);
+  const Vertices fast = solver.solve(v, c);
+  ASSERT_GT(fast.norm(), 1e-3);
+  EXPECT_LT(relative(fast, solver.solve_direct(v, c)), 1e-6);
+  EXPECT_THROW(solver.prepare({4}), oris::InputError);
+}
+
+TEST(SolveCorrective, ConcurrentSolvesMatchSequentialBitForBit) {
+  Scene& s = scene();
+  const oris::CorrectiveSolver& solver = *s.solver;
+  constexpr int kFrames = 4;
+  std::vector<Vertices> blends;
+  std::vector<std::vector<PointConstraint>> constraints;
+  std::vector<Vertices> sequential;
+  for (int i = 0; i < kFrames; ++i) {
+    blends.push_back(blend_of(s, 40 + static_cast<unsigned>(i)));
+    constraints.push_back(constraints_on(s, blends.back(), 3.0, 0.1, 50 + static_cast<unsigned>(i)));
+    sequential.push_back(solver.solve(blends.back(), constraints.back()));
+  }
+  // Two threads, each solving its half of the frames a few times over, overlapping in time.
+  std::vector<Vertices> concurrent(kFrames);
+  auto worker = [&](int first) {
+    for (int repeat = 0; repeat < 3; ++repeat)
+      for (int i = first; i < kFrames; i += 2) concurrent[static_cast<size_t>(i)] = solver.solve(blends[static_cast<size_t>(i)], constraints[static_cast<size_t>(i)]);
+  };
+  std::thread a(worker, 0), b(worker, 1);
+  a.join();
+  b.join();
+  for (int i = 0; i < kFrames; ++i) {
+    ASSERT_GT(sequential[static_cast<size_t>(i)].norm(), 1e-3);
+    EXPECT_EQ((concurrent[static_cast<size_t>(i)] - sequential[static_cast<size_t>(i)]).cwiseAbs().maxCoeff(), 0.0) << "frame " << i;
+  }
 }
 
 TEST(SolveCorrective, EverythingFixedGivesZero) {
@@ -282,8 +340,8 @@ TEST(SolveCorrective, EverythingFixedGivesZero) {
   f << 0, 1, 2;
   oris::CorrectiveSolver solver(v, f, {0, 1, 2}, {0, 1, 2});
   EXPECT_EQ(solver.free_count(), 0);
-  const std::vector<CorrectiveConstraint> c = {
-      CorrectiveConstraint::point_at({0, 1, 2}, {0.3, 0.3, 0.4}, 3, Eigen::Vector3d(1, 1, 1), 1.0)};
+  const std::vector<PointConstraint> c = {
+      oris::point_constraint({0, 1, 2}, {0.3, 0.3, 0.4}, Eigen::Vector3d(1, 1, 1), 1.0)};
   EXPECT_EQ(solver.solve(v, c).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(solver.solve_qr(v, c).cwiseAbs().maxCoeff(), 0.0);
 }
@@ -295,12 +353,18 @@ TEST(SolveCorrective, BadInputThrows) {
   f << 0, 1, 2;
   EXPECT_THROW(oris::CorrectiveSolver(v, f, {0, 1, 5}, {0}), oris::InputError);
   EXPECT_THROW(oris::CorrectiveSolver(v, f, {}, {0}, -1.0), oris::InputError);
-  oris::CorrectiveSolver solver(v, f, {}, {0});
-  EXPECT_THROW(solver.solve(v, {CorrectiveConstraint::point_at({9, 0, 0}, {1, 0, 0}, 1, Eigen::Vector3d::Zero(), 1.0)}),
+  oris::CorrectiveSolver solver(v, f, {}, {0}, 1.0, {0, 1, 2});
+  EXPECT_THROW(oris::CorrectiveSolver(v, f, {}, {0}, 1.0, {3}), oris::InputError);
+  EXPECT_THROW(solver.solve(v, {oris::point_constraint({9, 0, 0}, {1, 0, 0}, Eigen::Vector3d::Zero(), 1.0)}),
                oris::InputError);
-  EXPECT_THROW(solver.solve(v, {CorrectiveConstraint::point_at({1, 0, 0}, {1, 0, 0}, 1, Eigen::Vector3d::Zero(), -2.0)}),
+  EXPECT_THROW(solver.solve(v, {oris::point_constraint({1, 0, 0}, {1, 0, 0}, Eigen::Vector3d::Zero(), -2.0)}),
                oris::InputError);
+  PointConstraint bad_depth = oris::pixel_constraint({1, 0, 0}, {1, 0, 0}, Eigen::Vector2d::Zero(), oris::Projection::Identity(), 1.0);
+  bad_depth.inverse_depth = std::nan("");
+  EXPECT_THROW(solver.solve(v, {bad_depth}), oris::InputError);
   EXPECT_THROW(solver.solve(Vertices::Zero(2, 3), {}), oris::InputError);
+  // A slot with weight 0 is unused: its index is not checked.
+  EXPECT_NO_THROW(solver.solve(v, {oris::point_constraint({1, 99, -5}, {1, 0, 0}, Eigen::Vector3d(1, 0, 1), 1.0)}));
 }
 
 }  // namespace

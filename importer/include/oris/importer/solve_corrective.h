@@ -4,20 +4,27 @@
 //   min_dV  w_L ||L dV||^2 + sum_c omega_c ||r_c(V_blend + dV)||^2,   dV = 0 on fixed and non-corrective vertices
 //
 // with L the cotangent Laplacian (solve_cotangent_laplacian.h) of the neutral mesh on the triangles among
-// the corrective vertices, and r_c a point constraint on a surface point x = sum_k b_k V[v_k]: eq. 1 (a 2D
-// pixel through a 3x4 projection P: [m_x P_2 - P_0; m_y P_2 - P_1] [x; 1], linear in x) or eq. 2 (a 3D
-// target: x - p). Markers and curve points use eq. 1, bundles and lid points eq. 2.
+// the corrective vertices, and r_c a PointConstraint (solve_point_constraints.h) on its skin point
+// x = sum_k weights[k] V[vertices[k]] (a slot with weight 0 is unused), rows from constraint_rows(): a pixel
+// constraint is eq. 1, algebraic ([m_x P_2 - P_0; m_y P_2 - P_1] [x; 1], linear in x) with energy
+// omega * inverse_depth^2 * |residual|^2; a 3D one is eq. 2 with energy omega * |x - p|^2. Markers and curve
+// points use eq. 1, bundles and lid points eq. 2.
 //
 // Exact and fast. The normal matrix is kron(N, I3) + U^T W U with N = w_L K^T K (K = L's columns of the
 // free vertices) constant per shot and U the few hundred constraint rows of the frame. N is factored once
-// (SimplicialLDLT, AMD ordering); G = N^-1 restricted to the vertices constraints touch is cached (filled
-// for `constrained_hint` at construction, grown on demand). Per frame, the Woodbury / push-through identity
+// (SimplicialLDLT, AMD ordering); G = N^-1 restricted to the vertices constraints touch is cached by
+// prepare() (called at construction for `constrained_hint`). Per frame, the Woodbury / push-through identity
 //   x = M0^-1 U^T (W^-1 + U M0^-1 U^T)^-1 b,   M0 = kron(N, I3),   (U M0^-1 U^T)_ij = (b_i^T G b_j)(q_i . q_j)
 // costs one dense k x k Cholesky (k <= 3 x distinct surface points: rows on the same surface point are
 // merged first) and one 3-column back-substitution with N. solve_direct() (sparse LDLT of the whole
 // normal matrix) and solve_qr() (SparseQR of the stacked least-squares system, the paper's method) reach
 // the same minimizer and are kept as references. The cache holds a dense #cached x #cached block (8 bytes
 // each: 1,682 ICT-FaceKit marker and candidate vertices take 23 MB).
+//
+// Threads: after construction and prepare(), solve(), solve_direct() and solve_qr() are const and touch
+// only locals and read-only members (SimplicialLDLT::solve on the const factor, local right-hand sides), so
+// several threads may solve different frames at once. prepare() mutates the cache: call it before the
+// threads start, never concurrently with a solve.
 //
 // A connected piece of the corrective mesh holding no fixed vertex would leave dV free to translate; such
 // vertices get a tiny damping eps ||dV||^2 (eps = 1e-9 x the mean diagonal of N) so the minimizer is unique.
@@ -44,33 +51,12 @@ struct CorrectiveWeights {
   double lids = 0.5;     // 3D eyelid points on the cornea, eq. 2
 };
 
-// One point constraint on the surface point x = sum_k weights[k] * V[vertices[k]] (k < count).
-struct CorrectiveConstraint {
-  std::array<int, 3> vertices{};   // mesh vertex indices
-  std::array<double, 3> weights{};  // barycentric weights (a single vertex: count = 1, weight 1)
-  int count = 3;                    // 1 to 3 vertices used
-  bool is_pixel = false;            // true: eq. 1 (pixel through projection), false: eq. 2 (target)
-  Projection projection = Projection::Zero();  // eq. 1: the camera's 3x4 P
-  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();   // eq. 1: pixels
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // eq. 2: rig units
-  double omega = 1.0;                                // weight of its squared residual, >= 0
-
-  static CorrectiveConstraint pixel_at(const std::array<int, 3>& v, const std::array<double, 3>& w, int count,
-                                       const Projection& P, const Eigen::Vector2d& pixel, double omega);
-  static CorrectiveConstraint point_at(const std::array<int, 3>& v, const std::array<double, 3>& w, int count,
-                                       const Eigen::Vector3d& target, double omega);
-};
-
-// Step 1's constraints (solve_point_constraints.h) as step 2's: the same rows and energy (a pixel
-// constraint's inverse_depth row scale becomes omega x inverse_depth^2).
-std::vector<CorrectiveConstraint> corrective_constraints(const std::vector<PointConstraint>& constraints);
-
 // Per-shot solver: precomputes the Laplacian, its factorization and the constrained block of its inverse.
 class CorrectiveSolver {
  public:
   // neutral: #V x 3 rig units (the Laplacian's cotangents come from it); corrective_vertices: the
   // vertices dV may move (empty: all); fixed_vertices: held at dV = 0; constrained_hint: vertices the
-  // constraints will touch (markers' triangles, contour candidates), precomputed now instead of on first use.
+  // constraints will touch (markers' triangles, contour candidates), passed to prepare().
   // Throws InputError on an out-of-range index or a negative weight.
   CorrectiveSolver(const Vertices& neutral, const Triangles& triangles, const std::vector<int>& corrective_vertices,
                    const std::vector<int>& fixed_vertices, double laplacian_weight = 1.0,
@@ -79,28 +65,33 @@ class CorrectiveSolver {
   CorrectiveSolver(const CorrectiveSolver&) = delete;
   CorrectiveSolver& operator=(const CorrectiveSolver&) = delete;
 
+  // Caches the block of N^-1 for these mesh vertices (one back-substitution per new one); vertices
+  // that are not free (fixed, non-corrective) or already cached are ignored. Not thread-safe: call it
+  // before solving from several threads. Throws InputError on an out-of-range index.
+  void prepare(const std::vector<int>& mesh_vertices);
+
   // dV, #V x 3 rig units, zero outside the free corrective vertices. blend: V_blend, #V x 3.
-  // Fast path (Woodbury); grows the cache for vertices not seen before (one back-substitution each).
-  Vertices solve(const Vertices& blend, const std::vector<CorrectiveConstraint>& constraints);
-  // References: sparse LDLT of the full 3#free normal matrix, and SparseQR of the stacked system.
-  Vertices solve_direct(const Vertices& blend, const std::vector<CorrectiveConstraint>& constraints) const;
-  Vertices solve_qr(const Vertices& blend, const std::vector<CorrectiveConstraint>& constraints) const;
+  // Fast path (Woodbury); const and safe to call from several threads at once. Throws InputError on bad
+  // input (vertex index, omega, blend size) and std::logic_error when a constraint touches (weight != 0) a
+  // free vertex that was not prepare()d.
+  Vertices solve(const Vertices& blend, const std::vector<PointConstraint>& constraints) const;
+  // References: sparse LDLT of the full 3#free normal matrix, and SparseQR of the stacked system (need no prepare()).
+  Vertices solve_direct(const Vertices& blend, const std::vector<PointConstraint>& constraints) const;
+  Vertices solve_qr(const Vertices& blend, const std::vector<PointConstraint>& constraints) const;
 
   int free_count() const { return static_cast<int>(free_vertices_.size()); }
   int cached_count() const { return static_cast<int>(slot_vertex_.size()); }
 
  private:
-  // One scalar least-squares row: omega (q . x - b)^2, x = sum_k beta_k (free vertex free_k's dV).
+  // One scalar least-squares row, weight folded in: (q . x - b)^2, x = sum_k beta_k (free vertex free_k's dV).
   struct Row {
     std::array<int, 3> free{};  // free indices
     std::array<double, 3> beta{};
     int count = 0;
     Eigen::Vector3d q = Eigen::Vector3d::Zero();
     double b = 0.0;
-    double omega = 0.0;
   };
-  std::vector<Row> rows_of(const Vertices& blend, const std::vector<CorrectiveConstraint>& constraints) const;
-  void cache_vertices(const std::vector<int>& free_indices);  // grows gram_ with these free vertices
+  std::vector<Row> rows_of(const Vertices& blend, const std::vector<PointConstraint>& constraints) const;
   Eigen::SparseMatrix<double> stacked_regularizer() const;  // [sqrt(w_L) K; sqrt(eps) D], (#C + #damped) x #free
   Vertices scatter(const Eigen::MatrixXd& free_dv) const;  // #free x 3 -> #V x 3
 
