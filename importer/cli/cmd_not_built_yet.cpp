@@ -7,16 +7,6 @@ int run_rig_creature(int argc, char** argv) {
   return not_built(argc, argv, "oris rig creature", "oris rig creature RIG.glb --preset wide-mouth --out CREATURE.glb",
                    "issue 7 (retargeting)");
 }
-int run_solve(int argc, char** argv) {
-  return not_built(argc, argv, "oris solve",
-                   "oris solve --rig R.rig.json --capture C.json --out OUT.glb [--pc2 OUT.pc2] [--weights-csv W.csv] "
-                   "[--frames A-B] [--no-contours] [--fixed-contours] [--no-correctives] [--exclude-shapes A,B,...] "
-                   "[--report REPORT.json] [--threads N]",
-                   "issue 4 (the solver)");
-}
-int run_merge(int argc, char** argv) {
-  return not_built(argc, argv, "oris merge", "oris merge CHUNK.glb... --out SHOT.glb", "issue 4 (the solver)");
-}
 int run_retarget(int argc, char** argv) {
   return not_built(argc, argv, "oris retarget",
                    "oris retarget --clip ACTOR.glb --creature CREATURE.glb --out OUT.glb [--lip-threshold D]",

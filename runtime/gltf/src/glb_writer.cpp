@@ -6,49 +6,20 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "glb_builder.h"
 #include "oris/gltf/gltf_mesh.h"
 
 namespace oris::gltf {
 
 namespace {
 
-using json = nlohmann::json;
+using namespace internal;
 
 constexpr int kUnsignedShort = 5123, kUnsignedInt = 5125, kFloat = 5126;
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
 
 [[noreturn]] void fail(const std::string& field, const std::string& expected) {
   throw GltfError("glb", field, expected);
-}
-
-// The BIN chunk and its bufferViews, each 4-byte aligned.
-class BinaryBuilder {
- public:
-  size_t add_view(const void* data, size_t size, int target) {
-    while (bin_.size() % 4) bin_.push_back('\0');
-    json view = {{"buffer", 0}, {"byteOffset", bin_.size()}, {"byteLength", size}};
-    if (target) view["target"] = target;
-    bin_.append(static_cast<const char*>(data), size);
-    views_.push_back(std::move(view));
-    return views_.size() - 1;
-  }
-  std::string& bin() { return bin_; }
-  json& views() { return views_; }
-
- private:
-  std::string bin_;
-  json views_ = json::array();
-};
-
-// min and max of #n x 3 values, as glTF wants for POSITION accessors.
-std::pair<json, json> bounds(const std::vector<float>& xyz) {
-  float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
-  for (size_t i = 0; i < xyz.size(); ++i) {
-    const int k = static_cast<int>(i % 3);
-    if (i < 3 || xyz[i] < lo[k]) lo[k] = xyz[i];
-    if (i < 3 || xyz[i] > hi[k]) hi[k] = xyz[i];
-  }
-  return {json::array({lo[0], lo[1], lo[2]}), json::array({hi[0], hi[1], hi[2]})};
 }
 
 void validate(const GltfMesh& mesh) {
@@ -76,11 +47,11 @@ json vec3_accessor(size_t count) { return {{"componentType", kFloat}, {"count", 
 
 }  // namespace
 
-std::string encode_rig_glb(const GltfMesh& mesh, const GlbWriteOptions& options) {
+json internal::append_rig_mesh(const GltfMesh& mesh, const GlbWriteOptions& options, BinaryBuilder& builder,
+                               json& accessors) {
   validate(mesh);
   const size_t vertex_count = mesh.vertex_count();
-  BinaryBuilder builder;
-  json accessors = json::array();
+  const size_t first_accessor = accessors.size();
 
   // Base attributes.
   json position = vec3_accessor(vertex_count);
@@ -92,7 +63,7 @@ std::string encode_rig_glb(const GltfMesh& mesh, const GlbWriteOptions& options)
   json normal = vec3_accessor(vertex_count);
   normal["bufferView"] = builder.add_view(normals.data(), normals.size() * 4, kArrayBuffer);
   accessors.push_back(normal);
-  json primitive = {{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}, {"mode", 4}};
+  json primitive = {{"attributes", {{"POSITION", first_accessor}, {"NORMAL", first_accessor + 1}}}, {"mode", 4}};
   if (!mesh.indices.empty()) {
     const bool small = vertex_count < 65535;  // 65535 is the primitive-restart value: not an index
     json indices = {
@@ -160,27 +131,19 @@ std::string encode_rig_glb(const GltfMesh& mesh, const GlbWriteOptions& options)
     gltf_mesh["weights"] = std::vector<float>(mesh.target_count(), 0.0f);
   }
   gltf_mesh["primitives"].push_back(primitive);
+  return gltf_mesh;
+}
 
+std::string internal::assemble_glb(json document, BinaryBuilder& builder, const std::string& error_file) {
   while (builder.bin().size() % 4) builder.bin().push_back('\0');
-  const std::string node_name = !options.node_name.empty() ? options.node_name : mesh.name;
-  json node = {{"mesh", 0}};
-  if (!node_name.empty()) node["name"] = node_name;
-  const json document = {
-      {"asset", {{"version", "2.0"}, {"generator", "oris"}}},
-      {"scene", 0},
-      {"scenes", json::array({{{"nodes", {0}}}})},
-      {"nodes", json::array({node})},
-      {"meshes", json::array({gltf_mesh})},
-      {"accessors", accessors},
-      {"bufferViews", builder.views()},
-      {"buffers", json::array({{{"byteLength", builder.bin().size()}}})},
-  };
+  document["bufferViews"] = std::move(builder.views());
+  document["buffers"] = json::array({{{"byteLength", builder.bin().size()}}});
   std::string text = document.dump();
   while (text.size() % 4) text.push_back(' ');
 
   const std::string& bin = builder.bin();
   const uint64_t total = 12 + 8 + text.size() + 8 + bin.size();
-  if (total > std::numeric_limits<uint32_t>::max()) fail("", "a rig under 4 GiB (GLB's limit)");
+  if (total > std::numeric_limits<uint32_t>::max()) throw GltfError(error_file, "", "a file under 4 GiB (GLB's limit)");
   std::string out;
   out.reserve(static_cast<size_t>(total));
   auto put_u32 = [&](uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };  // little-endian host
@@ -194,6 +157,24 @@ std::string encode_rig_glb(const GltfMesh& mesh, const GlbWriteOptions& options)
   put_u32(0x004E4942u);  // "BIN\0"
   out += bin;
   return out;
+}
+
+std::string encode_rig_glb(const GltfMesh& mesh, const GlbWriteOptions& options) {
+  BinaryBuilder builder;
+  json accessors = json::array();
+  json gltf_mesh = append_rig_mesh(mesh, options, builder, accessors);
+  const std::string node_name = !options.node_name.empty() ? options.node_name : mesh.name;
+  json node = {{"mesh", 0}};
+  if (!node_name.empty()) node["name"] = node_name;
+  json document = {
+      {"asset", {{"version", "2.0"}, {"generator", "oris"}}},
+      {"scene", 0},
+      {"scenes", json::array({{{"nodes", {0}}}})},
+      {"nodes", json::array({node})},
+      {"meshes", json::array({std::move(gltf_mesh)})},
+      {"accessors", std::move(accessors)},
+  };
+  return assemble_glb(std::move(document), builder, "glb");
 }
 
 }  // namespace oris::gltf

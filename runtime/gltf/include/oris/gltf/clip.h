@@ -43,13 +43,18 @@ struct Clip {
 
 // The clip as .glb bytes. Throws GltfError (file "clip") when it is inconsistent: sizes, fps <= 0,
 // frame_count < 1, corrective vertices not increasing or >= #V, a non-finite value, provenance_json not
-// a JSON object.
+// a JSON object, no morph target, start_frame < time_origin_frame (glTF animation times are >= 0).
+// Mesh errors name the field "mesh.<field>" ("mesh.indices", "mesh.target_deltas[3]").
 std::string encode_clip_glb(const Clip& clip);
 
 // Reads a clip written by encode_clip_glb (or by another tool keeping that layout): the node called
 // `node_name` (empty: the node carrying ORIS_corrective_deltas, else the first node with a mesh whose
 // weights the animation "performance" drives). Every count, accessor and byte range is checked
 // against what the file holds; a malformed or hostile file throws GltfError naming the file and field.
+// The weights, times and corrective accessors must be dense (a bufferView, not sparse) and FLOAT (the
+// vertices: any unsigned integer type); the sampler may be LINEAR or STEP; each time must agree with
+// (start_frame + i - time_origin_frame) / fps of extras.oris_clip to 1/1000 frame. Only codec "raw".
+// mesh.normals is left empty (as read_gltf_mesh does).
 Clip read_clip(const std::string& path, const std::string& node_name = "");
 Clip read_clip_from_memory(const std::string& bytes, const std::string& path_for_errors,
                            const std::string& node_name = "");

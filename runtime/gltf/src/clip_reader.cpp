@@ -1,0 +1,262 @@
+// read_clip: a performance clip (layout in clip.h) read through the checked glTF document of
+// gltf_document.h: extras.oris_clip, the node and its mesh, the "performance" weights animation and the
+// ORIS_corrective_deltas extension, every reference, count and byte range checked before use.
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "gltf_document.h"
+#include "oris/gltf/clip.h"
+
+namespace oris::gltf {
+
+namespace {
+
+using namespace internal;
+
+constexpr const char* kCorrectiveExtension = "ORIS_corrective_deltas";
+constexpr size_t kUnbounded = std::numeric_limits<size_t>::max() / 64;  // dense_only: the file's bytes bound it
+
+const AccessorUse kTimesUse{1, {kFloat}, "animation times need FLOAT", kUnbounded, true};
+const AccessorUse kWeightsUse{1, {kFloat}, "clip weights need FLOAT", kUnbounded, true};
+const AccessorUse kVerticesUse{
+    1, {kUnsignedByte, kUnsignedShort, kUnsignedInt}, "corrective vertices need unsigned integers", kUnbounded, true};
+const AccessorUse kDeltasUse{3, {kFloat}, "corrective deltas need FLOAT", kUnbounded, true};
+
+// An integer member of `object` within int's range.
+int int_member(const Document& doc, const json& object, const char* key, const std::string& path) {
+  const json* v = Document::member(object, key);
+  if (!v) doc.fail(path + "." + key, "a required integer (missing)");
+  if (!v->is_number_integer() || v->get<int64_t>() < std::numeric_limits<int>::min() ||
+      v->get<int64_t>() > std::numeric_limits<int>::max())
+    doc.fail(path + "." + key, "an integer frame number, found " + v->dump());
+  return static_cast<int>(v->get<int64_t>());
+}
+
+// extras.oris_clip into `clip` (fps, frames, provenance).
+void read_clip_extras(const Document& doc, Clip& clip) {
+  const std::string path = "extras.oris_clip";
+  const json* extras = Document::member(doc.root(), "extras");
+  const json* info = extras ? Document::member(*extras, "oris_clip") : nullptr;
+  if (!info || !info->is_object()) doc.fail(path, "an object (is this an oris clip?)");
+  const json* version = Document::member(*info, "version");
+  if (!version || !version->is_number_integer() || version->get<int64_t>() != 1)
+    doc.fail(path + ".version", "1, found " + (version ? version->dump() : std::string("nothing")));
+  const json* fps = Document::member(*info, "fps");
+  if (!fps || !fps->is_number() || !std::isfinite(fps->get<double>()) || fps->get<double>() <= 0)
+    doc.fail(path + ".fps", "a positive number of samples per second, found " + (fps ? fps->dump() : "nothing"));
+  clip.fps = fps->get<double>();
+  clip.time_origin_frame = int_member(doc, *info, "time_origin_frame", path);
+  clip.start_frame = int_member(doc, *info, "start_frame", path);
+  clip.frame_count = int_member(doc, *info, "frame_count", path);
+  if (clip.frame_count < 1) doc.fail(path + ".frame_count", "at least 1, found " + std::to_string(clip.frame_count));
+  if (int64_t{clip.start_frame} + clip.frame_count - 1 > std::numeric_limits<int>::max())
+    doc.fail(path + ".frame_count", "a last frame that fits in an int");
+  if (const json* unit = Document::member(*info, "unit_m"); unit && !(unit->is_number() && unit->get<double>() == 1.0))
+    doc.fail(path + ".unit_m", "1 (clips are in metres), found " + unit->dump());
+  if (const json* provenance = Document::member(*info, "provenance")) {
+    if (!provenance->is_object()) doc.fail(path + ".provenance", "a JSON object");
+    clip.provenance_json = provenance->dump();
+  }
+}
+
+// The animation named "performance": its index.
+size_t find_performance(const Document& doc) {
+  const json& animations = doc.array("animations");
+  for (size_t i = 0; i < animations.size(); ++i)
+    if (const json* name = Document::member(animations[i], "name"); name && *name == "performance") return i;
+  doc.fail("animations", "an animation named \"performance\" (the file has " + std::to_string(animations.size()) +
+                             " animations)");
+}
+
+// The channel of `animation` driving the weights of `node`, if any.
+std::optional<size_t> weights_channel(const Document& doc, size_t animation, size_t node) {
+  const std::string apath = "animations[" + std::to_string(animation) + "]";
+  const json* channels = Document::member(doc.array("animations")[animation], "channels");
+  if (!channels || !channels->is_array()) doc.fail(apath + ".channels", "an array");
+  for (size_t c = 0; c < channels->size(); ++c) {
+    const json* target = Document::member((*channels)[c], "target");
+    if (!target || !target->is_object()) doc.fail(apath + ".channels[" + std::to_string(c) + "].target", "an object");
+    const json* n = Document::member(*target, "node");
+    const json* p = Document::member(*target, "path");
+    if (n && n->is_number_unsigned() && n->get<size_t>() == node && p && *p == "weights") return c;
+  }
+  return std::nullopt;
+}
+
+// The node the clip is about: by name; else the one carrying the corrective extension; else the first
+// node with a mesh whose weights "performance" drives.
+size_t select_node(const Document& doc, size_t animation, const std::string& node_name) {
+  const json& nodes = doc.array("nodes");
+  if (!node_name.empty()) {
+    std::string names;
+    for (size_t i = 0; i < nodes.size(); ++i) {
+      const json* name = Document::member(nodes[i], "name");
+      if (name && *name == node_name) return i;
+      if (name && name->is_string()) names += (names.empty() ? "" : ", ") + name->get<std::string>();
+    }
+    doc.fail("nodes", "a node named '" + node_name + "'; the file has " + (names.empty() ? "none named" : names));
+  }
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    const json* extensions = Document::member(nodes[i], "extensions");
+    if (extensions && Document::member(*extensions, kCorrectiveExtension)) return i;
+  }
+  for (size_t i = 0; i < nodes.size(); ++i)
+    if (Document::member(nodes[i], "mesh") && weights_channel(doc, animation, i)) return i;
+  doc.fail("nodes", "a node with a mesh whose weights the animation \"performance\" drives");
+}
+
+// accessors[index].count checked against `expected` before anything is decoded.
+void expect_count(const Document& doc, size_t index, const std::string& field, size_t expected, const char* what) {
+  const std::string apath = "accessors[" + std::to_string(index) + "]";
+  const json& a = doc.array("accessors").at(index);
+  if (!a.is_object()) doc.fail(field, "accessor " + std::to_string(index) + " is not an object");
+  const size_t count = doc.unsigned_member(a, "count", apath);
+  if (count != expected)
+    doc.fail(field, "accessor " + std::to_string(index) + " with count " + std::to_string(expected) + " (" + what +
+                        "), found " + std::to_string(count));
+}
+
+// Accessor `index` as floats (components per element given by `use`), after its count is checked.
+std::vector<float> read_floats(Document& doc, size_t index, const std::string& field, const AccessorUse& use,
+                               size_t expected_count, const char* what) {
+  expect_count(doc, index, field, expected_count, what);
+  std::vector<float> out;
+  const size_t components = static_cast<size_t>(use.components);
+  decode_accessor(
+      doc, index, field, use, expected_count,
+      [&](size_t i, int c, const unsigned char* p, int type, bool normalized) {
+        out[i * components + static_cast<size_t>(c)] = decode_component(p, type, normalized);
+      },
+      [&](size_t count) { out.resize(count * components); });
+  for (size_t i = 0; i < out.size(); ++i)
+    if (!std::isfinite(out[i]))
+      doc.fail(field, "finite values (element " + std::to_string(i / components) + " is not)");
+  return out;
+}
+
+void read_weights(Document& doc, size_t animation, size_t node, Clip& clip) {
+  const std::string apath = "animations[" + std::to_string(animation) + "]";
+  const json& a = doc.array("animations")[animation];
+  const std::optional<size_t> channel = weights_channel(doc, animation, node);
+  if (!channel) doc.fail(apath + ".channels", "a channel with target.path \"weights\" on node " + std::to_string(node));
+  const std::string cpath = apath + ".channels[" + std::to_string(*channel) + "]";
+  const size_t sampler_index = doc.unsigned_member((*Document::member(a, "channels"))[*channel], "sampler", cpath);
+  const json* samplers = Document::member(a, "samplers");
+  if (!samplers || !samplers->is_array() || sampler_index >= samplers->size())
+    doc.fail(cpath + ".sampler", "a sampler of " + apath + ".samplers, found " + std::to_string(sampler_index));
+  const std::string spath = apath + ".samplers[" + std::to_string(sampler_index) + "]";
+  const json& sampler = (*samplers)[sampler_index];
+  if (!sampler.is_object()) doc.fail(spath, "an object");
+  if (const json* interpolation = Document::member(sampler, "interpolation");
+      interpolation && *interpolation != "LINEAR" && *interpolation != "STEP")
+    doc.fail(spath + ".interpolation", "LINEAR or STEP (one value per frame), found " + interpolation->dump());
+
+  const size_t frames = static_cast<size_t>(clip.frame_count);
+  const std::string input_field = spath + ".input";
+  const std::vector<float> times = read_floats(doc, doc.reference(sampler, "input", spath, "accessors"), input_field,
+                                               kTimesUse, frames, "extras.oris_clip.frame_count");
+  for (size_t i = 0; i < frames; ++i) {
+    const double expected = (double(clip.start_frame) + double(i) - double(clip.time_origin_frame)) / clip.fps;
+    const double tolerance = 1e-3 / clip.fps + 4.0 * std::numeric_limits<float>::epsilon() * std::abs(expected);
+    if (!(std::abs(double(times[i]) - expected) <= tolerance))
+      doc.fail(input_field, "time " + std::to_string(expected) + " s for sample " + std::to_string(i) +
+                                " ((start_frame + i - time_origin_frame) / fps of extras.oris_clip), found " +
+                                std::to_string(times[i]));
+  }
+  const size_t targets = clip.mesh.target_count();
+  clip.weights = read_floats(doc, doc.reference(sampler, "output", spath, "accessors"), spath + ".output", kWeightsUse,
+                             frames * targets, "frame_count x #morph targets");
+}
+
+void read_correctives(Document& doc, size_t node, Clip& clip) {
+  const std::string npath = "nodes[" + std::to_string(node) + "]";
+  const json* extensions = Document::member(doc.array("nodes")[node], "extensions");
+  const json* ext = extensions ? Document::member(*extensions, kCorrectiveExtension) : nullptr;
+  if (!ext) return;
+  const std::string epath = npath + ".extensions." + kCorrectiveExtension;
+  if (!ext->is_object()) doc.fail(epath, "an object");
+  const json* version = Document::member(*ext, "version");
+  if (!version || !version->is_number_integer() || version->get<int64_t>() != 1)
+    doc.fail(epath + ".version", "1, found " + (version ? version->dump() : std::string("nothing")));
+  const json* codec = Document::member(*ext, "codec");
+  if (!codec || *codec != "raw")
+    doc.fail(epath + ".codec", "\"raw\" (the codec this reader knows), found " + (codec ? codec->dump() : "nothing"));
+
+  ClipCorrectives correctives;
+  const std::string vfield = epath + ".vertices";
+  const size_t vertices_index = doc.reference(*ext, "vertices", epath, "accessors");
+  const json& va = doc.array("accessors").at(vertices_index);
+  const size_t count = doc.unsigned_member(va, "count", "accessors[" + std::to_string(vertices_index) + "]");
+  const size_t v = clip.mesh.vertex_count();
+  if (count < 1 || count > v)
+    doc.fail(vfield, "1.." + std::to_string(v) + " corrective vertices, found " + std::to_string(count));
+  decode_accessor(
+      doc, vertices_index, vfield, kVerticesUse, count,
+      [&](size_t i, int, const unsigned char* p, int type, bool) {
+        const uint32_t index = decode_unsigned(p, type);
+        if (index >= v)
+          doc.fail(vfield, "vertex indices below " + std::to_string(v) + ", element " + std::to_string(i) + " is " +
+                               std::to_string(index));
+        if (i > 0 && index <= correctives.vertices[i - 1])
+          doc.fail(vfield, "strictly increasing vertex indices (element " + std::to_string(i) + ")");
+        correctives.vertices[i] = index;
+      },
+      [&](size_t n) { correctives.vertices.resize(n); });
+  correctives.deltas = read_floats(doc, doc.reference(*ext, "deltas", epath, "accessors"), epath + ".deltas",
+                                   kDeltasUse, static_cast<size_t>(clip.frame_count) * count,
+                                   "frame_count x #corrective vertices");
+  clip.correctives = std::move(correctives);
+}
+
+Clip read_document(Document& doc, const std::string& node_name) {
+  Clip clip;
+  read_clip_extras(doc, clip);
+  const size_t animation = find_performance(doc);
+  const size_t node = select_node(doc, animation, node_name);
+  const std::string npath = "nodes[" + std::to_string(node) + "]";
+  const json& n = doc.array("nodes")[node];
+  if (!n.is_object()) doc.fail(npath, "an object");
+  const json* name = Document::member(n, "name");
+  clip.node_name = name && name->is_string() ? name->get<std::string>() : "";
+  clip.mesh = read_mesh_at(doc, doc.reference(n, "mesh", npath, "meshes"));
+  if (clip.mesh.target_count() == 0) doc.fail(npath + ".mesh", "a mesh with morph targets (the clip's weights)");
+  read_weights(doc, animation, node, clip);
+  read_correctives(doc, node, clip);
+  return clip;
+}
+
+}  // namespace
+
+Clip read_clip_from_memory(const std::string& bytes, const std::string& path_for_errors, const std::string& node_name) {
+  namespace fs = std::filesystem;
+  Document doc(path_for_errors, fs::path(path_for_errors).parent_path().string());
+  try {
+    doc.parse(bytes);
+    return read_document(doc, node_name);
+  } catch (const GltfError&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {  // a JSON type error or similar not foreseen: still an input error
+    throw GltfError(path_for_errors, "", std::string("a valid clip file (") + e.what() + ")");
+  }
+}
+
+Clip read_clip(const std::string& path, const std::string& node_name) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw GltfError(path, "", "a clip .glb file, found a folder");
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) throw GltfError(path, "", "a readable clip .glb file (it could not be opened)");
+  const std::streamoff size = in.tellg();
+  if (size < 0) throw GltfError(path, "", "a readable clip .glb file (its size is unknown)");
+  std::string bytes(static_cast<size_t>(size), '\0');  // the file's real size: read once, no copy
+  in.seekg(0);
+  if (!in.read(bytes.data(), size)) throw GltfError(path, "", "a readable clip .glb file (reading failed)");
+  return read_clip_from_memory(bytes, path, node_name);
+}
+
+}  // namespace oris::gltf
