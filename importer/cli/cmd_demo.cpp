@@ -43,6 +43,11 @@ int run_demo(int argc, char** argv) {
   const std::string mouth = (out / "procedural-annotation-mouth.png").string();
   const std::string performance = (out / "performance.csv").string();
   const std::string capture = (out / "capture").string();
+  const std::string clip = (out / "performance.glb").string();
+  const std::string solved = (out / "solved.pc2").string();
+  const std::string report = (out / "solve-report.json").string();
+  const std::string metrics = (out / "metrics.json").string();
+  const std::string plot = (out / "error-per-frame.png").string();
 
   if (int rc = run_step("build the procedural face rig", run_rig_procedural, {"procedural", "--out", glb})) return rc;
   if (int rc = run_step("annotate it", run_rig_annotate, {"annotate", glb, "--preset", "procedural", "--out", rig}))
@@ -57,6 +62,14 @@ int run_demo(int argc, char** argv) {
   if (int rc = run_step("synthesize its capture through two helmet cameras", run_synth,
                         {"synth", "--rig", rig, "--weights", performance, "--out", capture}))
     return rc;
+  if (int rc = run_step("solve it: blendshape fit with sliding contours, then Laplacian correctives", run_solve,
+                        {"solve", "--rig", rig, "--capture", capture + "/capture.json", "--out", clip, "--pc2", solved,
+                         "--report", report}))
+    return rc;
+  if (int rc = run_step("measure the solve against the ground truth", run_eval,
+                        {"eval", "--rig", rig, "--truth", capture + "/truth.pc2", "--solved", solved, "--out", metrics,
+                         "--plot", plot}))
+    return rc;
 
   std::printf("\nDone. In %s:\n", out.string().c_str());
   std::printf("  %-34s the procedural face rig (glTF 2.0, morph targets)\n", "procedural.glb");
@@ -67,10 +80,11 @@ int run_demo(int argc, char** argv) {
   std::printf("  %-34s its synthetic capture: markers, bundles, traced curves\n", "capture/capture.json");
   std::printf("  %-34s the ground truth (meshes in metres, weights)\n", "capture/truth.pc2, truth_weights.csv");
   std::printf("  %-34s the helmet cameras used\n", "capture/cameras.json");
-  std::printf("\nMeasure a solve against the truth with:\n  oris eval --rig %s --truth %s/truth.pc2 --solved SOLVED.pc2 "
-              "--plot err.png\n",
-              rig.c_str(), capture.c_str());
-  std::printf("\nNot built yet: solve (issue 4), clip export (issue 5), runtime playback (issue 6),\n"
+  std::printf("  %-34s the solved performance clip (glTF 2.0: weights animation, raw correctives)\n", "performance.glb");
+  std::printf("  %-34s every solved frame's mesh (metres)\n", "solved.pc2");
+  std::printf("  %-34s per-frame residuals, contour choices, ms per stage\n", "solve-report.json");
+  std::printf("  %-34s vertex error per region in mm, and its plot per frame\n", "metrics.json, error-per-frame.png");
+  std::printf("\nNot built yet: compressed correctives and `oris inspect` (issue 5), runtime playback (issue 6),\n"
               "retargeting (issue 7), viewer (issue 8).\n");
   return 0;
 }

@@ -1,0 +1,235 @@
+// `oris solve --rig R.rig.json --capture C.json --out OUT.glb [--pc2 OUT.pc2] [--weights-csv W.csv]
+// [--frames A-B] [--no-contours] [--fixed-contours] [--no-correctives] [--exclude-shapes A,B,...]
+// [--report REPORT.json] [--threads N]` and more (--help): the two-step solve of a shot (solve_shot.h),
+// written as the performance clip, and optionally every frame's mesh, the weights and a report.
+#include <chrono>
+#include <cstdio>
+#include <regex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "arg_parser.h"
+#include "commands.h"
+#include "oris/gltf/clip.h"
+#include "oris/gltf/gltf_mesh.h"
+#include "oris/importer/atomic_file.h"
+#include "oris/importer/capture_io.h"
+#include "oris/importer/input_error.h"
+#include "oris/importer/point_cache_io.h"
+#include "oris/importer/progress.h"
+#include "oris/importer/rig_description_io.h"
+#include "oris/importer/solve_shot.h"
+#include "oris/importer/weights_csv_io.h"
+#include "solve_report.h"
+
+namespace oris::cli {
+
+namespace {
+
+std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> names;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = text.find(',', start);
+    const std::string name = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (!name.empty()) names.push_back(name);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return names;
+}
+
+// --holdout-markers: a count K (K markers spread evenly over the rig's list) or a list of names.
+std::vector<std::string> holdout_names(const std::string& value, const RigDescription& desc) {
+  if (!std::regex_match(value, std::regex("[0-9]+"))) return split_names(value);
+  const long k = std::stol(value);
+  const long n = static_cast<long>(desc.markers.size());
+  if (k < 1 || k >= n)
+    throw UsageError("oris solve: --holdout-markers K must be in 1.." + std::to_string(n - 1) + " (the rig has " +
+                     std::to_string(n) + " markers)");
+  std::vector<std::string> names;
+  for (long i = 0; i < k; ++i) names.push_back(desc.markers[static_cast<size_t>(i * n / k + n / (2 * k))].name);
+  return names;
+}
+
+// The rig as the clip's mesh: positions and deltas in metres.
+gltf::GltfMesh clip_mesh(const BlendshapeRig& rig, double unit_m) {
+  gltf::GltfMesh mesh;
+  mesh.name = "actor";
+  const int v = rig.vertex_count();
+  mesh.positions.resize(static_cast<size_t>(v) * 3);
+  for (int i = 0; i < v; ++i)
+    for (int c = 0; c < 3; ++c) mesh.positions[static_cast<size_t>(3 * i + c)] = static_cast<float>(rig.neutral(i, c) * unit_m);
+  mesh.indices.resize(static_cast<size_t>(rig.triangles.rows()) * 3);
+  for (Eigen::Index t = 0; t < rig.triangles.rows(); ++t)
+    for (int c = 0; c < 3; ++c) mesh.indices[static_cast<size_t>(3 * t + c)] = static_cast<uint32_t>(rig.triangles(t, c));
+  mesh.target_names = rig.shape_names;
+  for (const Vertices& d : rig.deltas) {
+    std::vector<float> delta(static_cast<size_t>(v) * 3);
+    for (int i = 0; i < v; ++i)
+      for (int c = 0; c < 3; ++c) delta[static_cast<size_t>(3 * i + c)] = static_cast<float>(d(i, c) * unit_m);
+    mesh.target_deltas.push_back(std::move(delta));
+  }
+  mesh.unit_m = 1.0;
+  return mesh;
+}
+
+}  // namespace
+
+int run_solve(int argc, char** argv) {
+  ArgParser args("oris solve",
+                 "The two-step solve of a capture on a rig (Bhat et al. 2013, section 4): a bounded blendshape fit to "
+                 "markers and sliding occluding contours, then a per-frame Laplacian-regularized corrective. Writes "
+                 "the performance clip.");
+  args.option("rig", "R.rig.json", "the rig description (its glb beside it)", true);
+  args.option("capture", "C.json", "the capture (oris.capture)", true);
+  args.option("out", "OUT.glb", "the performance clip to write", true);
+  args.option("pc2", "OUT.pc2", "also write every solved frame's mesh (metres)");
+  args.option("weights-csv", "W.csv", "also write the solved weights");
+  args.option("report", "REPORT.json", "also write per-frame residuals, contour choices, iterations and ms per stage");
+  args.option("frames", "A-B", "solve only capture frames A..B (inclusive): a chunk for `oris merge`");
+  args.option("pre-roll", "N", "with --frames: frames before A solved first (not written) for the warm start and "
+                               "the contour choice, so chunks merge into the whole-shot result",
+              false, "10");
+  args.flag("no-contours", "markers and bundles only (no lip or lid curves)");
+  args.flag("fixed-contours", "keep the first solved frame's contour candidates (the paper's figure 6 comparison)");
+  args.flag("no-correctives", "step 1 only: blendshape weights, no out-of-subspace corrective");
+  args.option("exclude-shapes", "A,B,...", "solve with the rig minus these shapes");
+  args.option("holdout-markers", "K|A,B,...", "withhold K markers (spread over the rig) or these markers from the "
+                                              "solve and report how they reproject");
+  args.option("contour-iterations", "N", "correspondence + fit rounds per frame", false, "1");
+  args.option("smooth", "L", "temporal smoothing of step 1: L times the squared weight change from the previous frame",
+              false, "0");
+  args.option("laplacian-weight", "W", "step 2: weight of the cotangent Laplacian", false, "1");
+  args.option("marker-weight", "W", "step 2: weight of the 2D markers", false, "1");
+  args.option("bundle-weight", "W", "step 2: weight of the 3D bundles", false, "1");
+  args.option("curve-weight", "W", "step 2: weight of the 2D lip curves", false, "0.5");
+  args.option("lid-weight", "W", "step 2: weight of the 3D lid curves on the cornea", false, "0.5");
+  args.option("fit-curve-weight", "W", "step 1: weight of the 2D lip and lid curves", false, "1");
+  args.option("fit-bundle-weight", "W", "step 1: weight of the 3D bundles (the paper uses none)", false, "0");
+  args.option("threads", "N", "step-2 threads (the result does not depend on it)", false,
+              std::to_string(std::max(1u, std::min(8u, std::thread::hardware_concurrency()))));
+  args.flag("quiet", "no progress bar and no summary");
+  if (!args.parse(argc, argv)) return 0;
+
+  const auto start = std::chrono::steady_clock::now();
+  const std::string rig_path = args.get("rig"), capture_path = args.get("capture"), out_path = args.get("out");
+  const bool quiet = args.has("quiet");
+  SolveOptions options;
+  options.contours = !args.has("no-contours");
+  options.fixed_contours = args.has("fixed-contours");
+  options.correctives = !args.has("no-correctives");
+  const long iterations = args.get_int("contour-iterations");
+  if (iterations < 1 || iterations > 100) throw UsageError("oris solve: --contour-iterations must be in 1..100");
+  options.contour_iterations = static_cast<int>(iterations);
+  const long threads = args.get_int("threads");
+  if (threads < 1 || threads > 256) throw UsageError("oris solve: --threads must be in 1..256");
+  options.threads = static_cast<int>(threads);
+  const long pre_roll = args.get_int("pre-roll");
+  if (pre_roll < 0) throw UsageError("oris solve: --pre-roll must be >= 0");
+  auto weight = [&](const char* name) {
+    const double w = args.get_double(name);
+    if (w < 0.0) throw UsageError(std::string("oris solve: --") + name + " must be >= 0");
+    return w;
+  };
+  options.smooth = weight("smooth");
+  options.corrective.laplacian = weight("laplacian-weight");
+  options.corrective.markers = weight("marker-weight");
+  options.corrective.bundles = weight("bundle-weight");
+  options.corrective.curves = weight("curve-weight");
+  options.corrective.lids = weight("lid-weight");
+  options.fit.curves = weight("fit-curve-weight");
+  options.fit.bundles = weight("fit-bundle-weight");
+  if (options.correctives && options.corrective.laplacian <= 0.0)
+    throw UsageError("oris solve: --laplacian-weight must be > 0 (it makes the corrective unique)");
+  if (args.has("exclude-shapes")) options.exclude_shapes = split_names(args.get("exclude-shapes"));
+
+  const LoadedRig loaded = load_rig(rig_path);
+  const BlendshapeRig& rig = loaded.rig;
+  const RigDescription& desc = loaded.description;
+  if (args.has("holdout-markers")) options.holdout_markers = holdout_names(args.get("holdout-markers"), desc);
+  const Capture capture = read_capture(capture_path);
+  if (capture.frame_count < 1) throw InputError(capture_path, "frame_count", "expected at least one frame");
+
+  int first = capture.first_frame, last = capture.first_frame + capture.frame_count - 1;
+  if (args.has("frames")) {
+    std::smatch m;
+    const std::string text = args.get("frames");
+    if (!std::regex_match(text, m, std::regex("(-?[0-9]+)-(-?[0-9]+)")))
+      throw UsageError("oris solve: --frames expects A-B (inclusive frame numbers), got \"" + text + "\"");
+    const long a = std::stol(m[1].str()), b = std::stol(m[2].str());
+    if (a > b || a < first || b > last)
+      throw InputError(capture_path, "--frames",
+                       "a range A <= B within the capture's frames " + std::to_string(first) + ".." +
+                           std::to_string(last) + ", got " + text);
+    first = static_cast<int>(a);
+    last = static_cast<int>(b);
+  }
+  const int solve_from = static_cast<int>(std::max<long>(capture.first_frame, first - pre_roll));
+  const int frame_count = last - first + 1;
+
+  ShotSolver solver(rig, desc, capture, options, capture_path);
+  const double setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+  const auto shapes = static_cast<size_t>(rig.shape_count());
+  const size_t corrective_count = solver.corrective_vertices().size();
+  gltf::Clip clip;
+  clip.mesh = clip_mesh(rig, desc.unit_m);
+  clip.fps = capture.fps;
+  clip.time_origin_frame = capture.first_frame;
+  clip.start_frame = first;
+  clip.frame_count = frame_count;
+  clip.weights.reserve(static_cast<size_t>(frame_count) * shapes);
+  if (options.correctives) {
+    clip.correctives.emplace();
+    for (int v : solver.corrective_vertices()) clip.correctives->vertices.push_back(static_cast<uint32_t>(v));
+    clip.correctives->deltas.reserve(static_cast<size_t>(frame_count) * corrective_count * 3);
+  }
+  WeightsTable table;
+  table.names = rig.shape_names;
+  table.values.resize(frame_count, static_cast<Eigen::Index>(shapes));
+  std::unique_ptr<Pc2Writer> pc2;
+  if (args.has("pc2"))
+    pc2 = std::make_unique<Pc2Writer>(args.get("pc2"), rig.vertex_count(), frame_count, static_cast<float>(first));
+  SolveReport report(capture, solver, rig_path, capture_path);
+
+  {
+    Progress progress("solve", last - solve_from + 1, quiet);
+    ShotState state;
+    solver.solve(
+        solve_from, last, state,
+        [&](FrameSolve& f) {
+          const auto row = static_cast<Eigen::Index>(table.frames.size());
+          table.frames.push_back(f.frame);
+          table.values.row(row) = f.weights.transpose();
+          for (size_t s = 0; s < shapes; ++s) clip.weights.push_back(static_cast<float>(f.weights[static_cast<Eigen::Index>(s)]));
+          if (clip.correctives)
+            for (Eigen::Index i = 0; i < f.corrective.rows(); ++i)
+              for (int c = 0; c < 3; ++c)
+                clip.correctives->deltas.push_back(static_cast<float>(f.corrective(i, c) * desc.unit_m));
+          if (pc2) pc2->add_sample(f.mesh, desc.unit_m);
+          report.add(f);
+          progress.advance(1);
+        },
+        first);
+    progress.advance(first - solve_from);
+  }
+
+  nlohmann::ordered_json provenance = report.provenance();
+  provenance["pre_roll"] = first - solve_from;
+  clip.provenance_json = provenance.dump();
+  try {
+    write_file_atomically(out_path, gltf::encode_clip_glb(clip));
+  } catch (const gltf::GltfError& e) {
+    throw InputError(out_path, e.field(), e.expected());
+  }
+  if (pc2) pc2->commit();
+  if (args.has("weights-csv")) write_weights_csv(table, args.get("weights-csv"));
+  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (args.has("report")) write_file_atomically(args.get("report"), report.json(setup_ms, total_s).dump(1) + "\n");
+  if (!quiet) report.print_summary(out_path, setup_ms, total_s);
+  return 0;
+}
+
+}  // namespace oris::cli

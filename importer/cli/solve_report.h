@@ -1,0 +1,51 @@
+// SolveReport: what `oris solve --report` writes (and the summary it prints): per frame the residuals
+// of every constraint kind after step 1 and after step 2, the contour candidate chosen per curve and
+// camera, iterations and milliseconds per stage; over the run, the same aggregated.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "oris/importer/capture.h"
+#include "oris/importer/solve_shot.h"
+
+namespace oris::cli {
+
+class SolveReport {
+ public:
+  SolveReport(const Capture& capture, const ShotSolver& solver, std::string rig_path, std::string capture_path);
+
+  void add(const FrameSolve& frame);  // in frame order
+
+  // The rig, capture and options the solve used (also stored in the clip).
+  nlohmann::ordered_json provenance() const;
+  // The whole report (format "oris.solve_report", version 1).
+  nlohmann::ordered_json json(double setup_ms, double total_s) const;
+  void print_summary(const std::string& out_path, double setup_ms, double total_s) const;
+
+ private:
+  // Sums over the frames of one residual kind: count, sum of squares, max.
+  struct Accumulator {
+    long count = 0;
+    double sum_squares = 0.0, max = 0.0;
+    void add(const ResidualSummary& s);
+    nlohmann::ordered_json json() const;
+    double rms() const;
+  };
+  struct KindTotals {
+    Accumulator markers_px, lip_curves_px, lid_curves_px, lids_3d_mm, bundles_mm, holdout_px;
+    void add(const FrameResiduals& r);
+    nlohmann::ordered_json json() const;
+  };
+  const Capture& capture_;
+  const ShotSolver& solver_;
+  std::string rig_path_, capture_path_;
+  nlohmann::ordered_json frames_ = nlohmann::ordered_json::array();
+  std::vector<int> carried_;
+  KindTotals fit_totals_, final_totals_;
+  StageTimes time_totals_;
+  int frame_count_ = 0;
+};
+
+}  // namespace oris::cli
