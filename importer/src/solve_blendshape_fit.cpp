@@ -45,7 +45,17 @@ BlendshapeFitResult BlendshapeFit::fit(std::vector<PointConstraint> constraints,
   if (previous.size() != 0)
     for (int j = 0; j < n; ++j) w_prev[j] = previous[gathered_.shapes()[static_cast<size_t>(j)]];
 
-  if (options.divide_by_depth) set_inverse_depths(constraints, gathered_, w_prev);
+  if (options.divide_by_depth) {
+    if (options.depth_weights) {
+      if (options.depth_weights->size() != rig_shape_count_)
+        throw std::invalid_argument("BlendshapeFit::fit: depth weights must have one entry per rig shape");
+      Eigen::VectorXd w_depth(n);
+      for (int j = 0; j < n; ++j) w_depth[j] = (*options.depth_weights)[gathered_.shapes()[static_cast<size_t>(j)]];
+      set_inverse_depths(constraints, gathered_, w_depth);
+    } else {
+      set_inverse_depths(constraints, gathered_, w_prev);
+    }
+  }
   const LinearRows rows = linear_rows(constraints, gathered_);
 
   BoundedStart start;

@@ -1,5 +1,7 @@
 #include "oris/importer/solve_contour_correspondence.h"
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -139,6 +141,8 @@ ContourCorrespondence contour_correspondence(const ContourSetup& setup, const st
                                              const CaptureFrame& frame, const Vertices& V,
                                              const ContourChoices& previous, const ContourOptions& options,
                                              const std::string& file) {
+  if (options.projection_mesh && options.projection_mesh->rows() != V.rows())
+    throw std::invalid_argument("contour_correspondence: projection_mesh must have V's vertex count");
   ContourCorrespondence out;
   std::vector<Eigen::Vector3d> centres;
   for (const Camera& c : cameras) centres.push_back(projection_centre(c.projection));
@@ -177,13 +181,23 @@ ContourCorrespondence contour_correspondence(const ContourSetup& setup, const st
     out.report.push_back(report);
 
     const Projection& P = cameras[static_cast<size_t>(camera)].projection;
+    const Vertices& projection_mesh = options.projection_mesh ? *options.projection_mesh : V;
     Eigen::MatrixXd projected(r[1] - r[0] + 1, 2), traced(static_cast<Eigen::Index>(curve.points.size()), 2);
     for (int i = r[0]; i <= r[1]; ++i)
-      projected.row(i - r[0]) = project(P, V.row(chosen.vertices[static_cast<size_t>(i)]).transpose()).transpose();
+      projected.row(i - r[0]) = project(P, projection_mesh.row(chosen.vertices[static_cast<size_t>(i)]).transpose()).transpose();
     for (size_t i = 0; i < curve.points.size(); ++i) traced.row(static_cast<Eigen::Index>(i)) = curve.points[i].transpose();
-    const Eigen::MatrixXd targets = arc_length_correspondence(projected, traced);
-    for (int i = r[0]; i <= r[1]; ++i)
-      out.points.push_back({chosen.vertices[static_cast<size_t>(i)], camera, targets.row(i - r[0]).transpose(),
+    // Trim the sub-chain to the traced curve: its first and last vertices become the ones whose
+    // projections lie nearest to the curve's end points (a candidate that runs past the traced corner
+    // would otherwise have its end dragged onto the corner).
+    Eigen::Index lo = 0, hi = projected.rows() - 1;
+    if (options.trim_to_curve && projected.rows() > 2) {
+      (projected.rowwise() - traced.row(0)).rowwise().squaredNorm().minCoeff(&lo);
+      (projected.rowwise() - traced.row(traced.rows() - 1)).rowwise().squaredNorm().minCoeff(&hi);
+      if (hi <= lo) lo = 0, hi = projected.rows() - 1;
+    }
+    const Eigen::MatrixXd targets = arc_length_correspondence(projected.middleRows(lo, hi - lo + 1), traced);
+    for (Eigen::Index i = lo; i <= hi; ++i)
+      out.points.push_back({chosen.vertices[static_cast<size_t>(r[0] + i)], camera, targets.row(i - lo).transpose(),
                             options.weight, curve.contour});
   }
   return out;

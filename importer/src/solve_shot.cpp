@@ -110,6 +110,7 @@ ShotSolver::ShotSolver(const BlendshapeRig& rig, const RigDescription& desc, con
                                    [&](const MarkerPoint& m) { return m.name == name; });
     if (!known) throw InputError("options", "--holdout-markers", "expected marker names of the rig, got \"" + name + "\"");
   }
+  validate_capture(capture, capture_file);
   validate_capture_against_rig(capture, desc, capture_file);
 
   shapes_ = shape_subset(rig, options_.exclude_shapes);
@@ -168,10 +169,29 @@ void ShotSolver::solve_step1(const CaptureFrame& raw_frame, ShotState& state, St
   const ContourChoices* fixed =
       options_.fixed_contours && !state.first_choices.empty() ? &state.first_choices : nullptr;
   ContourChoices choices = state.choices;
-  const Vertices* reference = &state.blend;
   BlendshapeFitResult fit;
   BlendshapeFitOptions fit_options;
   fit_options.smooth = options_.smooth;
+
+  // The candidates are chosen on the previous frame's mesh (paper 4.2); the chosen chains are projected
+  // on, and the pixel rows' depths taken from, this frame's fit to the markers and bundles alone, so a
+  // frame depends on the ones before it only through the discrete choice (and --smooth).
+  const Vertices* choice_mesh = &state.blend;
+  const Vertices* projection_mesh = &state.blend;
+  Vertices marker_mesh;
+  Eigen::VectorXd depth_weights = state.weights;
+  std::vector<PointConstraint> step0 = weighted(job.markers, options_.fit.markers);
+  append(step0, weighted(job.bundles, options_.fit.bundles));
+  if (options_.contours && !step0.empty()) {
+    const Clock::time_point stage = Clock::now();
+    const BlendshapeFitResult marker_fit = fit_->fit(std::move(step0), state.weights, state.active, fit_options);
+    r.fit_iterations += marker_fit.iterations;
+    depth_weights = marker_fit.weights;
+    marker_mesh = rig_.evaluate(marker_fit.weights);
+    projection_mesh = &marker_mesh;
+    r.times.fit_ms += ms_since(stage);
+  }
+
   const int rounds = options_.contours ? options_.contour_iterations : 1;
   for (int round = 0; round < rounds; ++round) {
     Clock::time_point stage = Clock::now();
@@ -179,8 +199,9 @@ void ShotSolver::solve_step1(const CaptureFrame& raw_frame, ShotState& state, St
       ContourOptions contour_options;
       contour_options.weight = 1.0;
       contour_options.fixed = fixed;
+      contour_options.projection_mesh = projection_mesh;
       const ContourCorrespondence correspondence =
-          contour_correspondence(contour_setup_, capture_.cameras, frame, *reference, choices, contour_options,
+          contour_correspondence(contour_setup_, capture_.cameras, frame, *choice_mesh, choices, contour_options,
                                  capture_file_);
       std::vector<ContourPointConstraint> lips, lids;
       for (const ContourPointConstraint& p : correspondence.points)
@@ -198,12 +219,16 @@ void ShotSolver::solve_step1(const CaptureFrame& raw_frame, ShotState& state, St
     append(step1, weighted(job.bundles, options_.fit.bundles));
     append(step1, weighted(job.lips, options_.fit.curves));
     append(step1, weighted(job.lids_2d, options_.fit.curves));
-    // The warm start, smoothing target and depth reference are the previous frame's in every round.
+    // The warm start and smoothing target are the previous frame's in every round.
+    fit_options.depth_weights = &depth_weights;
     BlendshapeFitResult next = fit_->fit(std::move(step1), state.weights, state.active, fit_options);
     r.fit_iterations += next.iterations;
     fit = std::move(next);
     job.blend = rig_.evaluate(fit.weights);
-    reference = &job.blend;
+    // Further rounds choose, project and take depths on this round's fit.
+    depth_weights = fit.weights;
+    choice_mesh = &job.blend;
+    projection_mesh = &job.blend;
     r.times.fit_ms += ms_since(stage);
   }
   r.weights = fit.weights;

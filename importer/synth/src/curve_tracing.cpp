@@ -149,6 +149,19 @@ std::vector<Eigen::Vector2d> trace_outline(std::vector<OutlineSample> samples, d
     if (b == bins - 1 && i > 0) best = i - 1;  // the last bin ends at the highest s: the outline's end
     if (best < samples.size()) curve.push_back(samples[best].pixel);
   }
+  // A roto artist traces one continuous line: drop islands of at most 2 points that jumps of more than
+  // 3 spacings cut off from the rest (label edges of another part whose s fell in between).
+  const double jump = 3.0 * spacing_px;
+  std::vector<std::pair<size_t, size_t>> runs;  // [first, last] of each run
+  for (size_t k = 0; k < curve.size(); ++k)
+    if (k == 0 || (curve[k] - curve[k - 1]).norm() > jump) runs.push_back({k, k});
+    else runs.back().second = k;
+  if (runs.size() > 1) {
+    std::vector<Eigen::Vector2d> kept;
+    for (const auto& [a, b] : runs)
+      if (b - a + 1 >= 3) kept.insert(kept.end(), curve.begin() + static_cast<std::ptrdiff_t>(a), curve.begin() + static_cast<std::ptrdiff_t>(b) + 1);
+    if (kept.size() >= 2) curve = std::move(kept);
+  }
   if (curve.size() < 2) curve.clear();
   return curve;
 }

@@ -27,6 +27,8 @@ struct BlendshapeFitOptions {
   // then stays 0 instead of keeping whatever the warm start held), so a frame's result does not depend on
   // the frames solved before it. 1e-9 moves a well-posed solution by about 1e-9 relative.
   double ridge = 1e-9;
+  // The weights (#S, whole rig) of the mesh the pixel rows' depths come from; null: `previous`.
+  const Eigen::VectorXd* depth_weights = nullptr;
 };
 
 struct BlendshapeFitResult {

@@ -86,6 +86,11 @@ struct ContourOptions {
   double weight = 0.5;                // omega of every constraint (the paper's contour weight)
   const ContourChoices* fixed = nullptr;  // --fixed-contours: use these choices where they hold a valid index
   bool lids = true;                   // also the lid curves (2D, step 1 uses them); false: lips only
+  bool trim_to_curve = true;          // cut the sub-chain to the vertices projecting nearest the curve's ends
+  // The mesh the chosen chain is projected on for the arc-length correspondence (#V x 3 rig units);
+  // null: V, the mesh the candidate is chosen on. The solver chooses on the previous frame's mesh (the
+  // paper) and projects on this frame's marker fit, so a frame hardly depends on the frames before it.
+  const Vertices* projection_mesh = nullptr;
 };
 
 struct ContourChoiceReport {

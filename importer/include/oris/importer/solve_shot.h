@@ -2,8 +2,11 @@
 //
 //   for each frame f, starting from the state frame f-1 left (weights, active set, its blendshape mesh
 //   V_prev, contour choices):
-//     1. contour correspondence on V_prev (solve_contour_correspondence.h): lip and lid curves -> 2D
-//        point constraints; with --contour-iterations N > 1 it is redone on this frame's fit N-1 times;
+//     0. a fit to the markers (and bundles) alone, V_0;
+//     1. contour correspondence (solve_contour_correspondence.h): each curve's candidate is the one with
+//        the most silhouette edges on V_prev (paper 4.2), its chain projected on V_0 for the arc-length
+//        correspondence -> 2D point constraints; with --contour-iterations N > 1 it is redone on this
+//        frame's fit N-1 times. Pixel rows are divided by their depth on V_0;
 //     2. step 1, eq. 3: the bounded blendshape fit to 2D markers and 2D curves (omega 1.0 each; bundles
 //        are off in step 1 by default, as in the paper), warm-started from frame f-1 -> w, V_blend;
 //     3. step 2, eq. 4: the corrective dV on V_blend: 2D markers (1.0), 2D lip curves (0.5), 3D lid
@@ -13,8 +16,9 @@
 //
 // Step 2 depends only on its own frame's fit, so it runs on `threads` threads across frames while step
 // 1 runs in frame order; the results are bit-identical for every thread count. A frame depends on the
-// frames before it only through the state: solving a chunk after `pre-roll` frames of the frames
-// before it reproduces the whole-shot run (the dependence decays within a few frames).
+// frames before it through the discrete candidate choice, step 1's warm start (which does not change
+// its unique minimizer), V_0's depths (a weak, fast-decaying effect) and --smooth: solving a chunk
+// after a pre-roll of a few frames reproduces the whole-shot run (without --smooth).
 #pragma once
 
 #include <Eigen/Core>
