@@ -1,5 +1,6 @@
 #include "oris/importer/solve_shot.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -78,6 +79,28 @@ ResidualSummary summarize(const std::vector<PointConstraint>& constraints, const
 
 }  // namespace
 
+double image_scale(const std::vector<Camera>& cameras, const Vertices& mesh) {
+  if (cameras.empty() || mesh.rows() == 0) return 1.0;
+  const Eigen::Vector3d centre = 0.5 * (mesh.colwise().minCoeff() + mesh.colwise().maxCoeff()).transpose();
+  const double step = 1e-3 * std::max((mesh.colwise().maxCoeff() - mesh.colwise().minCoeff()).maxCoeff(), 1e-12);
+  double sum = 0.0;
+  int count = 0;
+  for (const Camera& camera : cameras) {
+    const Eigen::Vector3d h = camera.projection * centre.homogeneous();
+    if (!(h.z() != 0.0)) continue;
+    // The image moves by sqrt(sum over 3 axes of |d pixel|^2 / 2): the two axes across the view count, the
+    // one along it hardly does.
+    double squares = 0.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const Eigen::Vector3d moved = camera.projection * (centre + step * Eigen::Vector3d::Unit(axis)).homogeneous();
+      squares += (moved.head<2>() / moved.z() - h.head<2>() / h.z()).squaredNorm();
+    }
+    sum += std::sqrt(0.5 * squares) / step;
+    ++count;
+  }
+  return count > 0 && sum > 0.0 && std::isfinite(sum) ? sum / count : 1.0;
+}
+
 // One frame between step 1 and step 2: its result so far and its constraints by kind (omega 1).
 struct ShotSolver::Step2Job {
   FrameSolve result;
@@ -113,6 +136,8 @@ ShotSolver::ShotSolver(const BlendshapeRig& rig, const RigDescription& desc, con
   validate_capture(capture, capture_file);
   validate_capture_against_rig(capture, desc, capture_file);
 
+  image_scale_ = oris::image_scale(capture.cameras, rig.neutral);
+  square_scale_ = image_scale_ * image_scale_;
   shapes_ = shape_subset(rig, options_.exclude_shapes);
   const std::vector<int> constrainable = constrainable_vertices(desc);
   fit_ = std::make_unique<BlendshapeFit>(rig, desc, shapes_, constrainable);
@@ -132,7 +157,7 @@ ShotSolver::ShotSolver(const BlendshapeRig& rig, const RigDescription& desc, con
     if (!fixed.count(v)) corrective_vertices_.push_back(v);
   if (options_.correctives)
     corrective_ = std::make_unique<CorrectiveSolver>(rig.neutral, rig.triangles, corrective, desc.fixed_vertices,
-                                                     options_.corrective.laplacian, constrainable);
+                                                     options_.corrective.laplacian * square_scale_, constrainable);
 }
 
 ShotSolver::~ShotSolver() = default;
@@ -181,7 +206,7 @@ void ShotSolver::solve_step1(const CaptureFrame& raw_frame, ShotState& state, St
   Vertices marker_mesh;
   Eigen::VectorXd depth_weights = state.weights;
   std::vector<PointConstraint> step0 = weighted(job.markers, options_.fit.markers);
-  append(step0, weighted(job.bundles, options_.fit.bundles));
+  append(step0, weighted(job.bundles, options_.fit.bundles * square_scale_));
   if (options_.contours && !step0.empty()) {
     const Clock::time_point stage = Clock::now();
     const BlendshapeFitResult marker_fit = fit_->fit(std::move(step0), state.weights, state.active, fit_options);
@@ -216,7 +241,7 @@ void ShotSolver::solve_step1(const CaptureFrame& raw_frame, ShotState& state, St
 
     stage = Clock::now();
     std::vector<PointConstraint> step1 = weighted(job.markers, options_.fit.markers);
-    append(step1, weighted(job.bundles, options_.fit.bundles));
+    append(step1, weighted(job.bundles, options_.fit.bundles * square_scale_));
     append(step1, weighted(job.lips, options_.fit.curves));
     append(step1, weighted(job.lids_2d, options_.fit.curves));
     // The warm start and smoothing target are the previous frame's in every round.
@@ -259,9 +284,9 @@ void ShotSolver::solve_step2(Step2Job& job) const {
   r.mesh = job.blend;
   if (corrective_) {
     std::vector<PointConstraint> step2 = weighted(job.markers, options_.corrective.markers);
-    append(step2, weighted(job.bundles, options_.corrective.bundles));
+    append(step2, weighted(job.bundles, options_.corrective.bundles * square_scale_));
     append(step2, weighted(job.lips, options_.corrective.curves));
-    append(step2, weighted(job.lids_3d, options_.corrective.lids));
+    append(step2, weighted(job.lids_3d, options_.corrective.lids * square_scale_));
     set_inverse_depths(step2, job.blend);
     const Vertices dv = corrective_->solve(job.blend, step2);
     for (Eigen::Index i = 0; i < c; ++i) r.corrective.row(i) = dv.row(corrective_vertices_[static_cast<size_t>(i)]);

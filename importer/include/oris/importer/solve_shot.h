@@ -38,6 +38,13 @@
 
 namespace oris {
 
+// Pixels per rig unit at the centre of `mesh`'s bounding box, the mean over the cameras (1 without
+// cameras). The solver expresses its 3D energies (bundles, lids on the cornea, the Laplacian) in pixels by
+// multiplying their weights by its square, so the weights mean the same for a rig in centimetres or in
+// metres and 3D terms weigh against the 2D ones as the paper's do (ICT-FaceKit in the default helmet
+// cameras: about 50 px per cm).
+double image_scale(const std::vector<Camera>& cameras, const Vertices& mesh);
+
 // Energy weights of step 1 (eq. 3); 0 leaves a kind out.
 struct FitWeights {
   double markers = 1.0;  // 2D markers
@@ -130,6 +137,7 @@ class ShotSolver {
   const std::vector<int>& corrective_vertices() const { return corrective_vertices_; }
   const std::vector<int>& shapes() const { return shapes_; }  // the subset solved, rig indices
   const SolveOptions& options() const { return options_; }
+  double image_scale() const { return image_scale_; }  // pixels per rig unit (oris::image_scale)
 
  private:
   struct Step2Job;
@@ -142,6 +150,7 @@ class ShotSolver {
   const Capture& capture_;
   SolveOptions options_;
   std::string capture_file_;
+  double image_scale_ = 1.0, square_scale_ = 1.0;
   std::vector<int> shapes_;
   std::vector<int> corrective_vertices_;
   std::unique_ptr<BlendshapeFit> fit_;
