@@ -1,0 +1,480 @@
+// `oris solve` (and `oris merge` of its chunks, and `oris demo`) end to end, as a farm script calls
+// them: the clip, PC2, weights CSV and report agree with each other and with the capture; thread counts
+// give byte-identical files; merged chunks give the whole-shot result; each option does what it says;
+// bad input exits 1 (bad usage 2) naming the file or flag, and leaves no output behind.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "oris/gltf/clip.h"
+#include "oris/importer/capture_io.h"
+#include "oris/importer/point_cache_io.h"
+#include "oris/importer/rig_description_io.h"
+#include "oris/importer/weights_csv_io.h"
+#include "run_oris.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+using oris::test::run_oris;
+using oris::test::slurp;
+
+constexpr int kFirstFrame = 101, kFrames = 12;
+constexpr int kLastFrame = kFirstFrame + kFrames - 1;
+constexpr double kFps = 24.0;  // not the default 30, so the clip's fps must come from the capture
+
+// The output files of one solve, all in `dir`.
+struct SolveFiles {
+  fs::path dir, clip, pc2, csv, report;
+};
+
+SolveFiles files_in(const fs::path& dir) {
+  fs::create_directories(dir);
+  return {dir, dir / "performance.glb", dir / "solved.pc2", dir / "weights.csv", dir / "report.json"};
+}
+
+struct Shot {
+  fs::path dir, rig, capture;
+};
+
+// `oris solve` of `capture` into `out`, writing every output, plus `extra` flags.
+oris::test::OrisRun solve(const fs::path& rig, const fs::path& capture, const SolveFiles& out,
+                          const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args = {"solve",          "--rig",         rig.string(),    "--capture",
+                                   capture.string(), "--out",         out.clip.string(), "--pc2",
+                                   out.pc2.string(), "--weights-csv", out.csv.string(), "--report",
+                                   out.report.string(), "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return run_oris(args);
+}
+
+// Removes the test program's scratch folder at exit unless a test failed (then it is kept to look at).
+struct RemoveIfAllPassed {
+  fs::path dir;
+  ~RemoveIfAllPassed() {
+    std::error_code ec;
+    if (!::testing::UnitTest::GetInstance()->Failed()) fs::remove_all(dir, ec);
+  }
+};
+
+// The procedural rig and a 12-frame capture of the scripted performance (frames 101..112 at 24 fps),
+// through `oris` itself; built once per test program.
+const Shot& shot() {
+  static const Shot s = [] {
+    Shot k;
+    k.dir = oris::test::fresh_temp_dir("cli_solve");
+    k.rig = k.dir / "procedural.rig.json";
+    const fs::path glb = k.dir / "procedural.glb", script = k.dir / "script.csv", cap = k.dir / "capture";
+    EXPECT_EQ(run_oris({"rig", "procedural", "--out", glb.string()}).exit_code, 0);
+    EXPECT_EQ(run_oris({"rig", "annotate", glb.string(), "--preset", "procedural", "--out", k.rig.string()}).exit_code,
+              0);
+    const auto scripted = run_oris({"synth", "script", "--frames", std::to_string(kFrames), "--first-frame",
+                                    std::to_string(kFirstFrame), "--out", script.string()});
+    EXPECT_EQ(scripted.exit_code, 0) << scripted.err;
+    const auto synth = run_oris({"synth", "--rig", k.rig.string(), "--weights", script.string(), "--out",
+                                 cap.string(), "--threads", "2", "--fps", "24", "--quiet"});
+    EXPECT_EQ(synth.exit_code, 0) << synth.err;
+    k.capture = cap / "capture.json";
+    return k;
+  }();
+  static const RemoveIfAllPassed cleanup{s.dir};
+  return s;
+}
+
+// The default solve of the whole capture (only the thread count is the machine's), once per program.
+const SolveFiles& whole() {
+  static const SolveFiles w = [] {
+    SolveFiles f = files_in(shot().dir / "whole");
+    const auto run = solve(shot().rig, shot().capture, f);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    return f;
+  }();
+  return w;
+}
+
+Json read_json(const fs::path& file) { return Json::parse(slurp(file)); }
+
+void write_json(const fs::path& file, const Json& j) { std::ofstream(file, std::ios::binary) << j.dump(); }
+
+const std::array<std::string, 6> kKinds = {"markers_px", "lip_curves_px", "lid_curves_px",
+                                           "lids_3d_mm", "bundles_mm",    "holdout_px"};
+
+// Column `name` of a weights table.
+Eigen::VectorXd column(const oris::WeightsTable& t, const std::string& name) {
+  const auto it = std::find(t.names.begin(), t.names.end(), name);
+  EXPECT_NE(it, t.names.end()) << name;
+  if (it == t.names.end()) return {};
+  return t.values.col(it - t.names.begin());
+}
+
+TEST(CliSolve, DefaultSolveWritesClipPc2WeightsAndReportThatAgree) {
+  const Shot& s = shot();
+  const oris::Capture capture = oris::read_capture(s.capture.string());
+  const oris::RigDescription desc = oris::read_rig_description(s.rig.string());
+
+  // The clip: frames and fps from the capture.
+  const oris::gltf::Clip clip = oris::gltf::read_clip(whole().clip.string());
+  EXPECT_EQ(clip.frame_count, kFrames);
+  EXPECT_EQ(clip.start_frame, kFirstFrame);
+  EXPECT_EQ(clip.time_origin_frame, kFirstFrame);
+  EXPECT_EQ(clip.fps, kFps);
+  const size_t targets = clip.mesh.target_count(), vertices = clip.mesh.vertex_count();
+  ASSERT_EQ(targets, 60u);  // every procedural shape
+  ASSERT_EQ(clip.weights.size(), kFrames * targets);
+
+  // Its weights are the CSV's, to float precision.
+  const oris::WeightsTable csv = oris::read_weights_csv(whole().csv.string());
+  EXPECT_EQ(csv.names, clip.mesh.target_names);
+  ASSERT_EQ(csv.frames.size(), static_cast<size_t>(kFrames));
+  for (int f = 0; f < kFrames; ++f) {
+    EXPECT_EQ(csv.frames[static_cast<size_t>(f)], kFirstFrame + f);
+    for (size_t t = 0; t < targets; ++t)
+      ASSERT_EQ(clip.weights[f * targets + t], static_cast<float>(csv.values(f, static_cast<Eigen::Index>(t))))
+          << "frame " << kFirstFrame + f << " " << csv.names[t];
+  }
+  EXPECT_GT(csv.values.cwiseAbs().maxCoeff(), 0.05);  // the scripted smile was solved as something
+
+  // Correctives on the rig description's corrective vertices minus its fixed ones.
+  ASSERT_TRUE(clip.correctives.has_value());
+  std::set<int> expected_set;
+  if (desc.corrective_vertices)
+    expected_set.insert(desc.corrective_vertices->begin(), desc.corrective_vertices->end());
+  else
+    for (int v = 0; v < static_cast<int>(vertices); ++v) expected_set.insert(v);
+  ASSERT_FALSE(desc.fixed_vertices.empty());
+  for (int v : desc.fixed_vertices) expected_set.erase(v);
+  const std::vector<uint32_t> expected(expected_set.begin(), expected_set.end());
+  EXPECT_EQ(clip.correctives->vertices, expected);
+  const size_t corrective_count = clip.correctives->vertices.size();
+  ASSERT_EQ(clip.correctives->deltas.size(), kFrames * corrective_count * 3);
+  float largest_delta = 0.0f;
+  for (float d : clip.correctives->deltas) largest_delta = std::max(largest_delta, std::abs(d));
+  EXPECT_GT(largest_delta, 0.0f);   // step 2 moved something
+  EXPECT_LT(largest_delta, 0.01f);  // ... by less than a centimetre
+
+  // The PC2: one sample per frame from the first frame, each the clip's mesh at that frame (neutral +
+  // weighted targets + corrective), in metres.
+  const oris::PointCache pc2 = oris::read_point_cache(whole().pc2.string());
+  EXPECT_EQ(pc2.start_frame, static_cast<float>(kFirstFrame));
+  ASSERT_EQ(pc2.sample_count, kFrames);
+  ASSERT_EQ(pc2.point_count, static_cast<int>(vertices));
+  double worst_m = 0.0;
+  for (int f = 0; f < kFrames; ++f) {
+    std::vector<double> mesh(clip.mesh.positions.begin(), clip.mesh.positions.end());
+    for (size_t t = 0; t < targets; ++t) {
+      const double w = clip.weights[f * targets + t];
+      for (size_t i = 0; i < mesh.size(); ++i) mesh[i] += w * clip.mesh.target_deltas[t][i];
+    }
+    for (size_t c = 0; c < corrective_count; ++c)
+      for (size_t k = 0; k < 3; ++k)
+        mesh[clip.correctives->vertices[c] * 3 + k] += clip.correctives->deltas[(f * corrective_count + c) * 3 + k];
+    for (size_t i = 0; i < mesh.size(); ++i) worst_m = std::max(worst_m, std::abs(mesh[i] - pc2.sample(f)[i]));
+  }
+  EXPECT_LT(worst_m, 1e-6);
+
+  // The report.
+  const Json report = read_json(whole().report);
+  EXPECT_EQ(report["format"], "oris.solve_report");
+  EXPECT_EQ(report["frame_count"], kFrames);
+  EXPECT_TRUE(report["carried_frames"].empty());
+  std::set<std::string> cameras;
+  for (const oris::Camera& c : capture.cameras) cameras.insert(c.name);
+  ASSERT_EQ(report["frames"].size(), static_cast<size_t>(kFrames));
+  for (int f = 0; f < kFrames; ++f) {
+    const Json& frame = report["frames"][static_cast<size_t>(f)];
+    EXPECT_EQ(frame["frame"], kFirstFrame + f);
+    EXPECT_FALSE(frame["carried"].get<bool>());
+    for (const char* step : {"fit", "final"})
+      for (const std::string& kind : kKinds) {
+        const Json& r = frame["residuals"][step][kind];
+        ASSERT_TRUE(r.contains("rms") && r.contains("count") && r.contains("max")) << step << " " << kind;
+        EXPECT_GE(r["max"].get<double>(), r["rms"].get<double>()) << step << " " << kind;
+      }
+    EXPECT_GT(frame["residuals"]["fit"]["markers_px"]["count"].get<int>(), 0);
+    ASSERT_FALSE(frame["contours"].empty()) << "frame " << kFirstFrame + f;
+    for (const Json& c : frame["contours"]) {
+      EXPECT_TRUE(cameras.count(c["camera"].get<std::string>())) << c.dump();
+      EXPECT_TRUE(desc.contours.count(c["contour"].get<std::string>())) << c.dump();
+      EXPECT_GE(c["candidate"].get<int>(), 0) << c.dump();
+    }
+    for (const char* stage : {"constraints", "fit", "corrective", "measure", "total"})
+      EXPECT_GE(frame["ms"][stage].get<double>(), 0.0) << stage;
+    EXPECT_GT(frame["ms"]["total"].get<double>(), 0.0);
+  }
+  const Json& fit = report["residuals"]["fit"];
+  const Json& final_ = report["residuals"]["final"];
+  EXPECT_EQ(fit["markers_px"]["count"], final_["markers_px"]["count"]);
+  EXPECT_LT(final_["markers_px"]["rms"].get<double>(), fit["markers_px"]["rms"].get<double>());
+  EXPECT_GT(final_["markers_px"]["rms"].get<double>(), 0.0);
+  EXPECT_EQ(report["provenance"]["tool"], "oris solve");
+}
+
+TEST(CliSolve, ThreadCountsGiveByteIdenticalFiles) {
+  const Shot& s = shot();
+  const SolveFiles one = files_in(s.dir / "threads1"), three = files_in(s.dir / "threads3");
+  const auto r1 = solve(s.rig, s.capture, one, {"--threads", "1"});
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  const auto r3 = solve(s.rig, s.capture, three, {"--threads", "3"});
+  ASSERT_EQ(r3.exit_code, 0) << r3.err;
+  EXPECT_EQ(read_json(one.report)["threads"], 1);
+  EXPECT_EQ(read_json(three.report)["threads"], 3);
+  for (auto file : {&SolveFiles::clip, &SolveFiles::pc2, &SolveFiles::csv}) {
+    const std::string bytes = slurp(one.*file);
+    EXPECT_FALSE(bytes.empty()) << (one.*file);
+    EXPECT_TRUE(bytes == slurp(three.*file)) << (one.*file) << " differs from " << (three.*file);
+    EXPECT_TRUE(bytes == slurp(whole().*file)) << (one.*file) << " differs from the default thread count";
+  }
+}
+
+TEST(CliSolve, ChunksMergedOutOfOrderEqualTheWholeRun) {
+  const Shot& s = shot();
+  const std::vector<std::string> ranges = {"101-104", "105-108", "109-112"};
+  std::vector<std::string> chunk_files;
+  for (size_t i = 0; i < ranges.size(); ++i) {
+    const SolveFiles out = files_in(s.dir / ("chunk" + std::to_string(i)));
+    const auto run = solve(s.rig, s.capture, out, {"--frames", ranges[i]});
+    ASSERT_EQ(run.exit_code, 0) << ranges[i] << ": " << run.err;
+    const oris::gltf::Clip chunk = oris::gltf::read_clip(out.clip.string());
+    EXPECT_EQ(chunk.start_frame, kFirstFrame + 4 * static_cast<int>(i));
+    EXPECT_EQ(chunk.frame_count, 4);
+    EXPECT_EQ(oris::read_point_cache(out.pc2.string()).sample_count, 4);
+    EXPECT_EQ(oris::read_point_cache(out.pc2.string()).start_frame, static_cast<float>(chunk.start_frame));
+    EXPECT_EQ(read_json(out.report)["frames"].size(), 4u);
+    // The default pre-roll (10) reaches back to the capture's first frame at most.
+    EXPECT_EQ(Json::parse(chunk.provenance_json)["pre_roll"], 4 * static_cast<int>(i)) << ranges[i];
+    chunk_files.push_back(out.clip.string());
+  }
+  const fs::path merged_file = s.dir / "merged.glb";
+  const auto merge = run_oris({"merge", chunk_files[2], chunk_files[0], chunk_files[1], "--out", merged_file.string()});
+  ASSERT_EQ(merge.exit_code, 0) << merge.err;
+
+  const oris::gltf::Clip whole_clip = oris::gltf::read_clip(whole().clip.string());
+  const oris::gltf::Clip merged = oris::gltf::read_clip(merged_file.string());
+  EXPECT_EQ(merged.start_frame, whole_clip.start_frame);
+  EXPECT_EQ(merged.frame_count, whole_clip.frame_count);
+  EXPECT_EQ(merged.fps, whole_clip.fps);
+  EXPECT_EQ(merged.time_origin_frame, whole_clip.time_origin_frame);
+  EXPECT_EQ(merged.mesh.target_names, whole_clip.mesh.target_names);
+  ASSERT_EQ(merged.weights.size(), whole_clip.weights.size());
+  for (size_t i = 0; i < whole_clip.weights.size(); ++i)
+    ASSERT_NEAR(merged.weights[i], whole_clip.weights[i], 1e-6) << "weight " << i;
+  ASSERT_TRUE(merged.correctives && whole_clip.correctives);
+  EXPECT_EQ(merged.correctives->vertices, whole_clip.correctives->vertices);
+  ASSERT_EQ(merged.correctives->deltas.size(), whole_clip.correctives->deltas.size());
+  for (size_t i = 0; i < whole_clip.correctives->deltas.size(); ++i)
+    ASSERT_NEAR(merged.correctives->deltas[i], whole_clip.correctives->deltas[i], 1e-6) << "corrective delta " << i;
+
+  // No pre-roll for a middle chunk still solves it (its warm start differs; no equality asserted).
+  const SolveFiles cold = files_in(s.dir / "chunk_cold");
+  const auto run = solve(s.rig, s.capture, cold, {"--frames", "105-108", "--pre-roll", "0"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const oris::gltf::Clip cold_clip = oris::gltf::read_clip(cold.clip.string());
+  EXPECT_EQ(cold_clip.start_frame, 105);
+  EXPECT_EQ(cold_clip.frame_count, 4);
+  EXPECT_EQ(Json::parse(cold_clip.provenance_json)["pre_roll"], 0);
+  EXPECT_EQ(read_json(cold.report)["frames"].size(), 4u);
+}
+
+TEST(CliSolve, NoCorrectivesWritesStepOneOnly) {
+  const Shot& s = shot();
+  const SolveFiles out = files_in(s.dir / "no_correctives");
+  const auto run = solve(s.rig, s.capture, out, {"--no-correctives"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_FALSE(oris::gltf::read_clip(out.clip.string()).correctives.has_value());
+  const Json report = read_json(out.report);
+  ASSERT_EQ(report["frames"].size(), static_cast<size_t>(kFrames));
+  for (const Json& frame : report["frames"])
+    for (const std::string& kind : kKinds)
+      EXPECT_EQ(frame["residuals"]["final"][kind], frame["residuals"]["fit"][kind]) << frame["frame"] << " " << kind;
+  // Step 1 is the same with or without step 2.
+  EXPECT_EQ(slurp(out.csv), slurp(whole().csv));
+}
+
+TEST(CliSolve, NoContoursReportsNoContourChoices) {
+  const Shot& s = shot();
+  const SolveFiles out = files_in(s.dir / "no_contours");
+  const auto run = solve(s.rig, s.capture, out, {"--no-contours", "--no-correctives"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Json report = read_json(out.report);
+  ASSERT_EQ(report["frames"].size(), static_cast<size_t>(kFrames));
+  for (const Json& frame : report["frames"]) EXPECT_TRUE(frame["contours"].empty()) << frame["frame"];
+  EXPECT_EQ(report["residuals"]["fit"]["lip_curves_px"]["count"], 0);
+  EXPECT_FALSE(report["provenance"]["options"]["contours"].get<bool>());
+}
+
+TEST(CliSolve, ExcludedShapesStayZero) {
+  const Shot& s = shot();
+  // The two shapes the scripted frames use most (mouthSmile_L/_R), read from the synthetic truth.
+  const oris::WeightsTable truth = oris::read_weights_csv((s.capture.parent_path() / "truth_weights.csv").string());
+  EXPECT_GT(column(truth, "mouthSmile_L").maxCoeff(), 0.3);
+  EXPECT_GT(column(truth, "mouthSmile_R").maxCoeff(), 0.3);
+  const oris::WeightsTable whole_csv = oris::read_weights_csv(whole().csv.string());
+  EXPECT_GT(column(whole_csv, "mouthSmile_L").cwiseAbs().maxCoeff(), 0.1);  // solved without the flag
+  EXPECT_GT(column(whole_csv, "mouthSmile_R").cwiseAbs().maxCoeff(), 0.1);
+
+  const SolveFiles out = files_in(s.dir / "exclude");
+  const auto run = solve(s.rig, s.capture, out, {"--exclude-shapes", "mouthSmile_L,mouthSmile_R", "--no-correctives"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const oris::WeightsTable t = oris::read_weights_csv(out.csv.string());
+  EXPECT_EQ(t.names, whole_csv.names);  // the columns stay
+  for (const char* name : {"mouthSmile_L", "mouthSmile_R"}) {
+    const Eigen::VectorXd c = column(t, name);
+    ASSERT_EQ(c.size(), kFrames);
+    for (Eigen::Index f = 0; f < c.size(); ++f) EXPECT_EQ(c[f], 0.0) << name << " frame " << t.frames[f];
+  }
+  const Json excluded = read_json(out.report)["provenance"]["options"]["exclude_shapes"];
+  EXPECT_EQ(excluded, Json::array({"mouthSmile_L", "mouthSmile_R"}));
+}
+
+TEST(CliSolve, HoldoutMarkersAreMeasuredNotUsed) {
+  const Shot& s = shot();
+  const SolveFiles out = files_in(s.dir / "holdout");
+  const auto run = solve(s.rig, s.capture, out, {"--holdout-markers", "5", "--no-correctives"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Json report = read_json(out.report);
+  EXPECT_GT(report["residuals"]["fit"]["holdout_px"]["count"].get<int>(), 0);
+  EXPECT_GT(report["residuals"]["final"]["holdout_px"]["count"].get<int>(), 0);
+  const Json names = report["provenance"]["options"]["holdout_markers"];
+  ASSERT_EQ(names.size(), 5u);
+  const oris::RigDescription desc = oris::read_rig_description(s.rig.string());
+  std::set<std::string> rig_markers, held;
+  for (const oris::MarkerPoint& m : desc.markers) rig_markers.insert(m.name);
+  for (const Json& n : names) {
+    EXPECT_TRUE(rig_markers.count(n.get<std::string>())) << n;
+    held.insert(n.get<std::string>());
+  }
+  EXPECT_EQ(held.size(), 5u);
+  // The held-out dots left the solve.
+  const Json whole_report = read_json(whole().report);
+  EXPECT_LT(report["residuals"]["fit"]["markers_px"]["count"].get<int>(),
+            whole_report["residuals"]["fit"]["markers_px"]["count"].get<int>());
+}
+
+TEST(CliSolve, FixedContoursKeepTheFirstFramesChoices) {
+  const Shot& s = shot();
+  const SolveFiles out = files_in(s.dir / "fixed_contours");
+  const auto run = solve(s.rig, s.capture, out, {"--fixed-contours", "--no-correctives"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Json report = read_json(out.report);
+  ASSERT_EQ(report["frames"].size(), static_cast<size_t>(kFrames));
+  std::map<std::pair<std::string, std::string>, int> first;
+  for (const Json& c : report["frames"][0]["contours"]) {
+    EXPECT_FALSE(c["fixed"].get<bool>()) << c.dump();
+    first[{c["contour"].get<std::string>(), c["camera"].get<std::string>()}] = c["candidate"].get<int>();
+  }
+  ASSERT_FALSE(first.empty());
+  for (size_t f = 1; f < report["frames"].size(); ++f) {
+    const Json& frame = report["frames"][f];
+    ASSERT_FALSE(frame["contours"].empty()) << frame["frame"];
+    for (const Json& c : frame["contours"]) {
+      EXPECT_TRUE(c["fixed"].get<bool>()) << frame["frame"] << " " << c.dump();
+      const auto it = first.find({c["contour"].get<std::string>(), c["camera"].get<std::string>()});
+      if (it != first.end()) {
+        EXPECT_EQ(c["candidate"].get<int>(), it->second) << frame["frame"] << " " << c.dump();
+      }
+    }
+  }
+  EXPECT_TRUE(report["provenance"]["options"]["fixed_contours"].get<bool>());
+}
+
+TEST(CliSolve, FrameWithNothingTrackedCarriesThePreviousResult) {
+  const Shot& s = shot();
+  constexpr int kEmptied = 106;
+  Json capture = read_json(s.capture);
+  bool found = false;
+  for (Json& frame : capture["frames"])
+    if (frame["frame"] == kEmptied) {
+      for (auto& [camera, dots] : frame["markers"].items()) dots = Json::object();
+      frame["bundles"] = Json::object();
+      frame["curves"] = Json::array();
+      found = true;
+    }
+  ASSERT_TRUE(found);
+  const fs::path emptied = s.dir / "emptied.capture.json";
+  write_json(emptied, capture);
+
+  const SolveFiles out = files_in(s.dir / "carried");
+  const auto run = solve(s.rig, emptied, out);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Json report = read_json(out.report);
+  EXPECT_EQ(report["carried_frames"], Json::array({kEmptied}));
+  const oris::WeightsTable t = oris::read_weights_csv(out.csv.string());
+  ASSERT_EQ(t.frames.size(), static_cast<size_t>(kFrames));
+  const Eigen::Index row = kEmptied - kFirstFrame;
+  ASSERT_EQ(t.frames[static_cast<size_t>(row)], kEmptied);
+  EXPECT_EQ(t.values.row(row), t.values.row(row - 1));
+  EXPECT_NE(t.values.row(row + 1), t.values.row(row));  // the next frame is solved again
+  // The clip's corrective is carried too.
+  const oris::gltf::Clip clip = oris::gltf::read_clip(out.clip.string());
+  ASSERT_TRUE(clip.correctives.has_value());
+  const size_t per_frame = clip.correctives->vertices.size() * 3;
+  const auto at = [&](Eigen::Index r) { return clip.correctives->deltas.begin() + static_cast<long>(r * per_frame); };
+  EXPECT_TRUE(std::equal(at(row), at(row + 1), at(row - 1)));
+}
+
+// Exit code `code`, stderr containing every one of `needles`, and nothing at all in the output folder.
+void expect_refused(const std::string& name, int code, const std::vector<std::string>& extra,
+                    const std::vector<std::string>& needles, const fs::path* capture = nullptr) {
+  const Shot& s = shot();
+  const SolveFiles out = files_in(s.dir / ("bad_" + name));
+  const auto run = solve(s.rig, capture ? *capture : s.capture, out, extra);
+  EXPECT_EQ(run.exit_code, code) << name << ": " << run.err;
+  for (const std::string& n : needles) EXPECT_NE(run.err.find(n), std::string::npos) << name << ": " << run.err;
+  EXPECT_TRUE(fs::is_empty(out.dir)) << name << ": something was written to " << out.dir;
+}
+
+TEST(CliSolve, BadInputExits1NamingTheFileOrFlagAndWritesNothing) {
+  const Shot& s = shot();
+  const fs::path missing = s.dir / "no_such.capture.json";
+  expect_refused("missing_capture", 1, {}, {missing.string()}, &missing);
+
+  Json capture = read_json(s.capture);
+  ASSERT_FALSE(capture["frames"][0]["curves"].empty());
+  capture["frames"][0]["curves"][0]["camera"] = "hmc_nowhere";
+  const fs::path unknown_camera = s.dir / "unknown_camera.capture.json";
+  write_json(unknown_camera, capture);
+  expect_refused("curve_camera", 1, {}, {unknown_camera.string(), "hmc_nowhere"}, &unknown_camera);
+
+  expect_refused("exclude_unknown", 1, {"--exclude-shapes", "mouthSmile_L,notAShape"}, {"--exclude-shapes", "notAShape"});
+  expect_refused("frames_before", 1, {"--frames", "95-104"}, {"--frames", s.capture.string()});
+  expect_refused("frames_after", 1, {"--frames", "110-113"}, {"--frames"});
+  expect_refused("frames_reversed", 1, {"--frames", "108-105"}, {"--frames"});
+}
+
+TEST(CliSolve, BadUsageExits2AndWritesNothing) {
+  expect_refused("frames_single", 2, {"--frames", "5"}, {"--frames"});
+  expect_refused("threads_zero", 2, {"--threads", "0"}, {"--threads"});
+  expect_refused("unknown_flag", 2, {"--bogus"}, {"--bogus"});
+  EXPECT_EQ(run_oris({"solve", "--help"}).exit_code, 0);
+}
+
+TEST(CliSolve, DemoWritesTheSolveAndItsMetrics) {
+  const fs::path dir = oris::test::fresh_temp_dir("cli_solve_demo");
+  const auto run = run_oris({"demo", "--out", dir.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  for (const char* file :
+       {"performance.glb", "solved.pc2", "solve-report.json", "metrics.json", "error-per-frame.png"}) {
+    ASSERT_TRUE(fs::exists(dir / file)) << file;
+    EXPECT_GT(fs::file_size(dir / file), 0u) << file;
+  }
+  const oris::gltf::Clip clip = oris::gltf::read_clip((dir / "performance.glb").string());
+  EXPECT_EQ(clip.frame_count, 90);
+  EXPECT_EQ(oris::read_point_cache((dir / "solved.pc2").string()).sample_count, 90);
+  EXPECT_EQ(read_json(dir / "solve-report.json")["format"], "oris.solve_report");
+  const Json metrics = read_json(dir / "metrics.json");
+  ASSERT_TRUE(metrics["regions"].contains("face")) << metrics.dump();
+  const double face_mean_mm = metrics["regions"]["face"]["mean_mm"].get<double>();
+  EXPECT_GT(face_mean_mm, 0.0);  // noisy markers: not a copy of the truth
+  EXPECT_LT(face_mean_mm, 1.0);  // the procedural rig solved in its own subspace
+  EXPECT_EQ(slurp(dir / "error-per-frame.png").substr(1, 3), "PNG");
+  fs::remove_all(dir);
+}
+
+}  // namespace
