@@ -101,6 +101,9 @@ int run_solve(int argc, char** argv) {
   args.option("contour-iterations", "N", "correspondence + fit rounds per frame", false, "1");
   args.option("smooth", "L", "temporal smoothing of step 1: L times the squared weight change from the previous frame",
               false, "0");
+  args.option("weight-ridge", "R", "step 1: R times the mean squared column of the fit on |w|^2, so shapes the "
+                                  "constraints barely see stay near 0 instead of fighting each other",
+              false, "1e-3");
   args.option("laplacian-weight", "W", "step 2: weight of the cotangent Laplacian", false, "1");
   args.option("marker-weight", "W", "step 2: weight of the 2D markers", false, "1");
   args.option("bundle-weight", "W", "step 2: weight of the 3D bundles", false, "1");
@@ -134,6 +137,7 @@ int run_solve(int argc, char** argv) {
     return w;
   };
   options.smooth = weight("smooth");
+  options.ridge = weight("weight-ridge");
   options.corrective.laplacian = weight("laplacian-weight");
   options.corrective.markers = weight("marker-weight");
   options.corrective.bundles = weight("bundle-weight");

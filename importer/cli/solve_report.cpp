@@ -95,6 +95,7 @@ Json SolveReport::provenance() const {
                   {"exclude_shapes", o.exclude_shapes},
                   {"holdout_markers", o.holdout_markers},
                   {"smooth", o.smooth},
+                  {"weight_ridge", o.ridge},
                   {"fit_weights", {{"markers", o.fit.markers}, {"curves", o.fit.curves}, {"bundles", o.fit.bundles}}},
                   {"corrective_weights",
                    {{"laplacian", o.corrective.laplacian},

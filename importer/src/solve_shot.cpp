@@ -120,6 +120,7 @@ ShotSolver::ShotSolver(const BlendshapeRig& rig, const RigDescription& desc, con
     throw InputError("options", "--contour-iterations", "expected at least 1 iteration");
   if (options_.threads < 1) throw InputError("options", "--threads", "expected at least 1 thread");
   require_weight(options_.smooth, "--smooth");
+  require_weight(options_.ridge, "--weight-ridge");
   require_weight(options_.fit.markers, "fit.markers");
   require_weight(options_.fit.curves, "fit.curves");
   require_weight(options_.fit.bundles, "fit.bundles");
@@ -197,6 +198,7 @@ void ShotSolver::solve_step1(const CaptureFrame& raw_frame, ShotState& state, St
   BlendshapeFitResult fit;
   BlendshapeFitOptions fit_options;
   fit_options.smooth = options_.smooth;
+  fit_options.ridge = options_.ridge;
 
   // The candidates are chosen on the previous frame's mesh (paper 4.2); the chosen chains are projected
   // on, and the pixel rows' depths taken from, this frame's fit to the markers and bundles alone, so a

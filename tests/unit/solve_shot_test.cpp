@@ -108,9 +108,14 @@ bool identical(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() && (a.array() == b.array()).all();
 }
 
+// Step 1's ridge for the known-answer tests: 1e-9 (unique minimizer, bias ~1e-9) instead of the default
+// 1e-3, which trades a small bias (about 1e-3 relative) for stable weights on noisy captures.
+constexpr double kExactRidge = 1e-9;
+
 SolveOptions markers_only() {
   SolveOptions o;
   o.contours = false;
+  o.ridge = kExactRidge;
   return o;
 }
 
@@ -386,6 +391,7 @@ TEST(ShotSolver, UntrackedFramesCarryThePreviousResult) {
   const Capture capture =
       capture_of(s, {empty1, exact_frame(s, truth2, 2), exact_frame(s, truth3, 3), empty4, exact_frame(s, truth6, 6)});
   SolveOptions options;  // contours (none traced) and correctives on
+  options.ridge = kExactRidge;
   options.exclude_shapes = all_but(s.rig, {"jawOpen", "mouthSmile_L", "browInnerUp"});
   ShotSolver solver(s.rig, s.desc, capture, options);
   const std::vector<FrameSolve> frames = solve_frames(solver, 1, 6);

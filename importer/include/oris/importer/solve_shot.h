@@ -60,6 +60,7 @@ struct SolveOptions {
   std::vector<std::string> exclude_shapes;   // --exclude-shapes: solve with the rest of the rig
   std::vector<std::string> holdout_markers;  // --holdout-markers: withheld from both steps, only measured
   double smooth = 0.0;            // --smooth: lambda |w - w_prev|^2 in step 1
+  double ridge = 1e-3;            // --weight-ridge: step 1's ridge on |w|^2, relative (BlendshapeFitOptions::ridge)
   FitWeights fit;
   CorrectiveWeights corrective;   // step 2 (eq. 4)
   int threads = 1;                // step-2 worker threads, >= 1
