@@ -22,8 +22,5 @@ int run_render(int argc, char** argv) {
                    "oris render CLIP.glb --frame N --out IMG.png [--node ...] [--camera ...] [--size WxH]",
                    "issue 5 (the performance clip)");
 }
-int run_inspect(int argc, char** argv) {
-  return not_built(argc, argv, "oris inspect", "oris inspect CLIP.glb", "issue 5 (the performance clip)");
-}
 
 }  // namespace oris::cli
