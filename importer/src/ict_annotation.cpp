@@ -63,26 +63,24 @@ OpeningContours contours_around(const BlendshapeRig& rig, const CompressedRows& 
   return out;
 }
 
-// The cornea: a sphere fitted to the front of the eyeball (ICT's sclera mesh carries the cornea bulge;
-// the iris sits behind it). A first fit to the eyeball's most forward 1 mm (in z), then the fit to the
-// vertices of the most forward 1.5 mm that lie within 0.1 mm of that first sphere: that leaves out the
-// iris's rim, which reaches the front 1.5 mm behind the cornea. Rig units are cm.
-Cornea fit_cornea(const Vertices& V, VertexRange eyeball, const std::string& eye) {
-  constexpr double kCore = 0.1, kCap = 0.15, kInlier = 0.01;
-  double z_max = V(eyeball.first, 2);
-  for (int v = eyeball.first; v <= eyeball.last; ++v) z_max = std::max(z_max, V(v, 2));
-  std::vector<int> core;
-  for (int v = eyeball.first; v <= eyeball.last; ++v)
-    if (V(v, 2) >= z_max - kCore) core.push_back(v);
-  if (core.size() < 10)
-    throw InputError(kSource, "neutral", "expected the " + eye + " eyeball (vertices " + std::to_string(eyeball.first) +
-                                             ".." + std::to_string(eyeball.last) + ") to have a cornea bulge");
-  const SphereFit first = fit_sphere(V, core);
-  std::vector<int> cap;
-  for (int v = eyeball.first; v <= eyeball.last; ++v)
-    if (V(v, 2) >= z_max - kCap && std::abs((V.row(v).transpose() - first.center).norm() - first.radius) < kInlier)
-      cap.push_back(v);
-  const SphereFit fit = cap.size() >= core.size() ? fit_sphere(V, cap) : first;
+// The sphere the lids slide on: ICT's lid margins (the eye openings) rest on the sclera, not on the
+// cornea bulge, within 0.6 mm of a sphere fitted to the sclera behind the bulge, and up to 4 mm off a
+// sphere fitted to the cornea (docs/ict-annotation.md). The eyeball's sclera is the first kScleraCount
+// vertices of its range (the iris follows); the bulge is its most forward kBulge in z. Rig units are cm.
+Cornea fit_eyeball(const Vertices& V, VertexRange eyeball, const std::string& eye) {
+  constexpr int kScleraCount = 770;
+  constexpr double kBulge = 0.4;
+  const VertexRange sclera{eyeball.first, std::min(eyeball.last, eyeball.first + kScleraCount - 1)};
+  double z_max = V(sclera.first, 2);
+  for (int v = sclera.first; v <= sclera.last; ++v) z_max = std::max(z_max, V(v, 2));
+  std::vector<int> behind_bulge;
+  for (int v = sclera.first; v <= sclera.last; ++v)
+    if (V(v, 2) < z_max - kBulge) behind_bulge.push_back(v);
+  if (behind_bulge.size() < 100)
+    throw InputError(kSource, "neutral", "expected the " + eye + " eyeball's sclera (vertices " +
+                                             std::to_string(sclera.first) + ".." + std::to_string(sclera.last) +
+                                             ") to reach more than 4 mm behind its front");
+  const SphereFit fit = fit_sphere(V, behind_bulge);
   return Cornea{fit.center, fit.radius};
 }
 
@@ -124,8 +122,8 @@ RigDescription annotate_ict(const BlendshapeRig& rig) {
   for (const char* name : {"lid_upper_L", "lid_lower_L"}) desc.contours[name].eye = "L";
   for (const char* name : {"lid_upper_R", "lid_lower_R"}) desc.contours[name].eye = "R";
 
-  desc.eyes["L"] = fit_cornea(V, kEyeballL, "left");
-  desc.eyes["R"] = fit_cornea(V, kEyeballR, "right");
+  desc.eyes["L"] = fit_eyeball(V, kEyeballL, "left");
+  desc.eyes["R"] = fit_eyeball(V, kEyeballR, "right");
   if (!(desc.eyes["L"].center.x() > 0.0) || !(desc.eyes["R"].center.x() < 0.0))
     throw InputError(kSource, "neutral", "expected ICT-FaceKit's left eyeball at +X and the right one at -X");
 

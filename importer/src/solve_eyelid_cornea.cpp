@@ -1,6 +1,7 @@
 #include "oris/importer/solve_eyelid_cornea.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 #include "oris/importer/input_error.h"
@@ -33,48 +34,33 @@ std::vector<LidPointConstraint> eyelid_cornea_constraints(const ContourSetup& se
                                                           const std::vector<Camera>& cameras, const CaptureFrame& frame,
                                                           const Vertices& V, const ContourChoices& choices,
                                                           const EyelidOptions& options, const std::string& file) {
-  std::vector<LidPointConstraint> out;
+  // The lid curves only, with their candidates fixed to `choices` (the rest chosen on V as there).
+  CaptureFrame lids = frame;
+  lids.curves.clear();
   for (size_t ci = 0; ci < frame.curves.size(); ++ci) {
     const CurveTrack& curve = frame.curves[ci];
     auto contour = desc.contours.find(curve.contour);
-    auto params = setup.contours.find(curve.contour);
-    if (contour == desc.contours.end() || contour->second.eye.empty() || params == setup.contours.end() ||
-        params->second.empty())
-      continue;
-    auto eye = desc.eyes.find(contour->second.eye);
-    if (eye == desc.eyes.end()) continue;
-    int camera = -1;
-    for (size_t k = 0; k < cameras.size(); ++k)
-      if (cameras[k].name == curve.camera) camera = static_cast<int>(k);
-    if (camera < 0)
+    if (contour == desc.contours.end() || contour->second.eye.empty()) continue;
+    if (desc.eyes.find(contour->second.eye) == desc.eyes.end()) continue;
+    if (std::none_of(cameras.begin(), cameras.end(), [&](const Camera& c) { return c.name == curve.camera; }))
       throw InputError(file, "frames[frame " + std::to_string(frame.frame) + "].curves[" + std::to_string(ci) + "].camera",
                        "the name of one of the capture's cameras");
-    const Projection& P = cameras[static_cast<size_t>(camera)].projection;
-
-    std::vector<Eigen::Vector3d> lifted;
-    for (const Eigen::Vector2d& px : curve.points)
-      if (auto X = cast_onto_sphere(camera_ray(P, px), eye->second, options.miss_tolerance)) lifted.push_back(*X);
-    if (lifted.size() < 2) continue;
-
-    int candidate = -1;
-    auto c = choices.find({curve.contour, camera});
-    if (c != choices.end() && c->second >= 0 && c->second < static_cast<int>(params->second.size())) candidate = c->second;
-    else candidate = choose_candidate(setup, curve.contour, V, projection_centre(P), curve.span);
-    const CandidateParameter& chosen = params->second[static_cast<size_t>(candidate)];
-    const std::array<int, 2> r = sub_chain_range(chosen.s, curve.span);
-
-    Eigen::MatrixXd chain(r[1] - r[0] + 1, 3), traced(static_cast<Eigen::Index>(lifted.size()), 3);
-    for (int i = r[0]; i <= r[1]; ++i) chain.row(i - r[0]) = V.row(chosen.vertices[static_cast<size_t>(i)]);
-    for (size_t i = 0; i < lifted.size(); ++i) traced.row(static_cast<Eigen::Index>(i)) = lifted[i].transpose();
-    const Eigen::MatrixXd targets = arc_length_correspondence(chain, traced);
-    const Cornea& sphere = eye->second;
-    for (int i = r[0]; i <= r[1]; ++i) {
-      // Between two lifted points the polyline is a chord: back onto the sphere along its radius.
-      Eigen::Vector3d target = targets.row(i - r[0]).transpose();
-      if ((target - sphere.center).norm() > 0.0)
-        target = sphere.center + sphere.radius * (target - sphere.center).normalized();
-      out.push_back({chosen.vertices[static_cast<size_t>(i)], camera, target, options.weight, curve.contour});
-    }
+    lids.curves.push_back(curve);
+  }
+  std::vector<LidPointConstraint> out;
+  if (lids.curves.empty()) return out;
+  ContourOptions contour_options;
+  contour_options.weight = options.weight;
+  contour_options.fixed = &choices;
+  const ContourCorrespondence correspondence = contour_correspondence(setup, cameras, lids, V, choices, contour_options, file);
+  for (const ContourPointConstraint& p : correspondence.points) {
+    const Cornea& eye = desc.eyes.at(desc.contours.at(p.contour).eye);
+    // The vertex slides on the eye: the sphere about the eye's centre through the vertex.
+    const Cornea shell{eye.center, (V.row(p.vertex).transpose() - eye.center).norm()};
+    if (!(shell.radius > 0.0)) continue;
+    const CameraRay ray = camera_ray(cameras[static_cast<size_t>(p.camera)].projection, p.pixel);
+    if (auto X = cast_onto_sphere(ray, shell, options.miss_tolerance * eye.radius / shell.radius))
+      out.push_back({p.vertex, p.camera, *X, options.weight, p.contour});
   }
   return out;
 }

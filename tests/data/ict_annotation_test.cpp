@@ -232,42 +232,46 @@ TEST(IctAnnotation, FirstLipCandidateIsTheMouthOpeningLoop) {
   }
 }
 
-TEST(IctAnnotation, CorneasCapTheFrontOfEachEyeball) {
+TEST(IctAnnotation, EyeSpheresCarryTheLidMargins) {
   ORIS_REQUIRE_PATH(neutral_obj());
   const Ict& data = ict();
   const std::map<std::string, std::pair<int, int>> eyeballs = {{"L", {21451, 23020}}, {"R", {23021, 24590}}};
   for (const auto& [eye, range] : eyeballs) {
     ASSERT_TRUE(data.desc.eyes.count(eye)) << eye;
-    const oris::Cornea& cornea = data.desc.eyes.at(eye);
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    double z_max = -1e30;
+    const oris::Cornea& sphere = data.desc.eyes.at(eye);
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = Eigen::Vector3d::Constant(-1e30);
     for (int v = range.first; v <= range.second; ++v) {
-      centre += position(data, v);
-      z_max = std::max(z_max, data.rig.neutral(v, 2));
+      lo = lo.cwiseMin(position(data, v));
+      hi = hi.cwiseMax(position(data, v));
     }
-    centre /= range.second - range.first + 1;
-    EXPECT_EQ(centre.x() > 0.0, eye == "L");
-    EXPECT_GE(cornea.radius, 0.6) << eye;
-    EXPECT_LE(cornea.radius, 1.0) << eye;
-    // In front of the eyeball's centre, and its apex at the eyeball's most forward point.
-    EXPECT_GT(cornea.center.z(), centre.z()) << eye;
-    EXPECT_NEAR(cornea.center.z() + cornea.radius, z_max, 0.02) << eye;
-    EXPECT_NEAR(cornea.center.x(), centre.x(), 0.2) << eye;
-    EXPECT_NEAR(cornea.center.y(), centre.y(), 0.2) << eye;
-    // The front cap (the eyeball's most forward 1 mm) lies on the sphere: RMS under 0.1 mm.
-    double sum = 0.0;
-    int n = 0;
-    for (int v = range.first; v <= range.second; ++v)
-      if (data.rig.neutral(v, 2) > z_max - 0.1) {
-        const double r = (position(data, v) - cornea.center).norm() - cornea.radius;
-        sum += r * r;
-        ++n;
-      }
-    ASSERT_GT(n, 20);
-    const double rms = std::sqrt(sum / n);
-    std::printf("cornea %s: centre (%.4f, %.4f, %.4f) radius %.4f cm, front-cap RMS %.5f cm over %d vertices\n",
-                eye.c_str(), cornea.center.x(), cornea.center.y(), cornea.center.z(), cornea.radius, rms, n);
-    EXPECT_LT(rms, 0.01) << eye;
+    // The eyeball's own sphere, not the cornea's: centred in the eyeball's bounding box in x and y,
+    // its radius about half the eyeball's height, and the cornea bulging out of it at the front.
+    const double half_height = 0.5 * (hi.y() - lo.y());
+    EXPECT_EQ(sphere.center.x() > 0.0, eye == "L");
+    EXPECT_NEAR(sphere.center.x(), 0.5 * (lo.x() + hi.x()), 0.2) << eye;
+    EXPECT_NEAR(sphere.center.y(), 0.5 * (lo.y() + hi.y()), 0.2) << eye;
+    EXPECT_GE(sphere.radius, 0.8 * half_height) << eye;
+    EXPECT_LE(sphere.radius, 1.2 * half_height) << eye;
+    EXPECT_LT(sphere.center.z() + sphere.radius, hi.z() - 0.05) << eye;
+    // The lid margins (the eye opening: the lid candidates' first loops) rest on it: every vertex
+    // within 1 mm, RMS under 0.5 mm.
+    std::set<int> margin;
+    for (const char* lid : {"lid_upper_", "lid_lower_"}) {
+      const auto& chain = data.desc.contours.at(lid + eye).candidates.front().vertices;
+      margin.insert(chain.begin(), chain.end());
+    }
+    ASSERT_GT(margin.size(), 20u);
+    double sum = 0.0, worst = 0.0;
+    for (int v : margin) {
+      const double r = (position(data, v) - sphere.center).norm() - sphere.radius;
+      sum += r * r;
+      worst = std::max(worst, std::abs(r));
+    }
+    const double rms = std::sqrt(sum / static_cast<double>(margin.size()));
+    std::printf("eye %s: centre (%.4f, %.4f, %.4f) radius %.4f cm, lid margin off it: RMS %.4f cm, worst %.4f cm\n",
+                eye.c_str(), sphere.center.x(), sphere.center.y(), sphere.center.z(), sphere.radius, rms, worst);
+    EXPECT_LT(rms, 0.05) << eye;
+    EXPECT_LT(worst, 0.1) << eye;
   }
 }
 

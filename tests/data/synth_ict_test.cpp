@@ -115,19 +115,31 @@ TEST(SynthIct, FacecapFramesGiveExactMarkersAndCurvesOnTheFineOutline) {
         const CurveTrack* c = nullptr;
         for (const CurveTrack& t : f.curves)
           if (t.camera == sc.camera.name && t.contour == job.contour) c = &t;
-        if (job.contour.rfind("lip", 0) == 0) {
+        // The open mouth shows both lips' inner outlines (the closed lips run into each other on ICT:
+        // where neither lip's edge is its occluding contour, a curve may be absent).
+        if (job.contour.rfind("lip", 0) == 0 && row == open_row) {
           ASSERT_NE(c, nullptr) << sc.camera.name << " " << job.contour << " row " << row;
         }
         if (!c) continue;
+        // The fine outline on the mesh the tracer sees (eyeballs pressed onto their sclera spheres),
+        // at 16x. Every label edge counts here: the tracer keeps a subset of them (the hidden-edge
+        // rule, outline_hidden_depth, is a threshold that the finer render crosses elsewhere).
+        const Vertices seen = curve_render_vertices(s.scene, V);
         const ImageCrop crop = crop_around(pin, V, sc.crop_vertices[static_cast<size_t>(job.crop)], 16.0);
-        const render::LabelRender r = gl.crop(5).render_labels(V, s.scene.labeling.rendered, s.scene.labeling.rendered_labels,
+        const render::LabelRender r = gl.crop(5).render_labels(seen, s.scene.labeling.rendered, s.scene.labeling.rendered_labels,
                                                                render::scaled_camera(crop_camera(pin, crop), 4), 4);
         std::vector<OutlineSample> fine = outline_samples(r, {}, job.inside, job.outside);
         for (OutlineSample& o : fine) o.pixel = o.pixel / 4.0 + Eigen::Vector2d(crop.x0, crop.y0);
-        for (const Eigen::Vector2d& q : c->points) {
+        for (size_t i = 0; i < c->points.size(); ++i) {
+          const Eigen::Vector2d& q = c->points[i];
           double best = 1e30;
           for (const OutlineSample& o : fine) best = std::min(best, (o.pixel - q).norm());
-          EXPECT_LT(best, 0.5) << job.contour;
+          // At a lid's ends (the canthi) the upper and lower lids are parted by a strip of skin one
+          // triangle wide (synth_labels), thinner than a pixel there: the 4x render can miss it
+          // where the 16x one does not, moving the end sample by up to a pixel.
+          const bool lid_end = job.contour.rfind("lid", 0) == 0 && (i == 0 || i + 1 == c->points.size());
+          EXPECT_LT(best, lid_end ? 1.0 : 0.5) << job.contour << " " << sc.camera.name << " point " << i << " of " << c->points.size()
+                               << " at " << q.transpose();
         }
       }
     }

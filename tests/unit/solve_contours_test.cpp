@@ -13,6 +13,7 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 
 #include "oris/importer/procedural_face.h"
 #include "oris/importer/solve_contour_correspondence.h"
@@ -272,17 +273,26 @@ TEST(SolveContours, NoiseFreeFrameTargetsSitOnTheProjectedContour) {
     }
   }
 
-  // Lids on the cornea: every target on its eye's sphere, near its vertex (noise-free, true mesh).
+  // Lids on the eye: each 2D lid target lifted along its camera ray onto the sphere about the eye's
+  // centre through its vertex, so it keeps the vertex's distance from the centre, projects onto the
+  // 2D target and (noise-free, true mesh) lies near the vertex.
   const std::vector<LidPointConstraint> lids = eyelid_cornea_constraints(p.setup, p.desc, p.cameras, frame, V, cc.choices);
   ASSERT_GT(lids.size(), 20u);
+  // (contour, vertex, camera) -> the 2D target (a lid's corner vertices are on both its chains)
+  std::map<std::tuple<std::string, int, int>, Eigen::Vector2d> lid_pixels;
+  for (const ContourPointConstraint& k : cc.points)
+    if (k.contour.rfind("lid_", 0) == 0) lid_pixels[{k.contour, k.vertex, k.camera}] = k.pixel;
   double lid_worst = 0.0;
   for (const LidPointConstraint& l : lids) {
     const Cornea& eye = p.desc.eyes.at(l.contour.substr(l.contour.size() - 1));
-    EXPECT_NEAR((l.target - eye.center).norm(), eye.radius, 1e-9);
+    EXPECT_NEAR((l.target - eye.center).norm(), (V.row(l.vertex).transpose() - eye.center).norm(), 1e-9);
+    auto px = lid_pixels.find({l.contour, l.vertex, l.camera});
+    ASSERT_NE(px, lid_pixels.end()) << l.vertex;
+    EXPECT_LT((project(p.cameras[static_cast<size_t>(l.camera)].projection, l.target) - px->second).norm(), 1e-6);
     lid_worst = std::max(lid_worst, (l.target - V.row(l.vertex).transpose()).norm());
   }
   std::printf("%zu lid constraints, worst %.3f rig units from their vertex\n", lids.size(), lid_worst);
-  EXPECT_LT(lid_worst, 0.5);  // cm; measured 0.24: the lid margin rests that far off the cornea sphere
+  EXPECT_LT(lid_worst, 0.1);
 }
 
 // ---- Correspondence on known polylines ----

@@ -75,6 +75,37 @@ TEST(SynthTracing, TracesAKnownOutlineSubPixelInOrder) {
   EXPECT_TRUE(outline_samples(r, crop, label_bit(FaceLabel::lower_lip), label_bit(FaceLabel::mouth_interior)).empty());
 }
 
+TEST(SynthTracing, EdgesWhereTheOtherPartIsInFrontGiveNoSamples) {
+  // The upper lip (depth 10) above the outline; below it the lower lip, nearer (depth 9.9: it hides
+  // the upper lip's edge) left of x = 200 and farther (10.1: the upper lip's own contour) right of it.
+  const ImageCrop crop{100, 300, 200, 120};
+  render::LabelRender r = synthetic_render(crop);
+  for (int y = 0; y < r.labels.height; ++y)
+    for (int x = 0; x < r.labels.width; ++x) {
+      const size_t i = static_cast<size_t>(y) * r.labels.width + x;
+      if (r.labels.labels[i] != render::label_value(FaceLabel::mouth_interior)) continue;
+      r.labels.labels[i] = render::label_value(FaceLabel::lower_lip);
+      r.depth.depth[i] = (x + 0.5) / 4.0 + crop.x0 < 200.0 ? 9.9f : 10.1f;
+    }
+  const std::uint32_t upper = label_bit(FaceLabel::upper_lip), lower = label_bit(FaceLabel::lower_lip);
+  const std::vector<OutlineSample> all = outline_samples(r, crop, upper, lower);
+  const std::vector<OutlineSample> own = outline_samples(r, crop, upper, lower, 0.05);
+  // Required in front by 0.05: only where the lower lip is 0.1 behind.
+  const std::vector<OutlineSample> in_front = outline_samples(r, crop, upper, lower, -0.05);
+  ASSERT_GT(all.size(), 700u);
+  auto count = [](const std::vector<OutlineSample>& samples, double from, double to) {
+    size_t n = 0;
+    for (const OutlineSample& s : samples) n += s.pixel.x() > from && s.pixel.x() < to;
+    return n;
+  };
+  EXPECT_GT(count(all, 0.0, 199.5), 300u);
+  EXPECT_EQ(count(own, 0.0, 199.5), 0u);                              // hidden: dropped
+  EXPECT_EQ(count(own, 200.5, 1e9), count(all, 200.5, 1e9));          // its own contour: kept
+  EXPECT_EQ(count(in_front, 0.0, 199.5), 0u);
+  EXPECT_EQ(count(in_front, 200.5, 1e9), count(all, 200.5, 1e9));
+  EXPECT_TRUE(outline_samples(r, crop, upper, lower, -0.2).empty());  // nowhere 0.2 behind
+}
+
 TEST(SynthTracing, CurveNoiseIsSmoothPlusJitterAndScaled) {
   std::vector<Eigen::Vector2d> line;
   for (int i = 0; i <= 100; ++i) line.push_back({4.0 * i, 0.0});

@@ -13,7 +13,7 @@ bool in_set(std::uint32_t set, std::uint8_t label) { return label < 32 && ((set 
 }  // namespace
 
 std::vector<OutlineSample> outline_samples(const render::LabelRender& render, const ImageCrop& crop,
-                                           std::uint32_t inside, std::uint32_t outside) {
+                                           std::uint32_t inside, std::uint32_t outside, double hidden_depth) {
   const render::LabelImage& L = render.labels;
   const render::DepthImage& D = render.depth;
   const render::Projection& P = render.camera.projection;
@@ -27,9 +27,11 @@ std::vector<OutlineSample> outline_samples(const render::LabelRender& render, co
     const double unit_depth = render::camera_depth(P, centre + ray);
     return Eigen::Vector3d(centre + (depth / unit_depth) * ray);
   };
-  auto add = [&](int ix, int iy, double u, double v) {  // (ix, iy): the inside pixel; (u, v): the edge
+  // (ix, iy): the inside pixel; (ox, oy): the outside one; (u, v): the edge between them.
+  auto add = [&](int ix, int iy, int ox, int oy, double u, double v) {
     const float depth = D.at(ix, iy);
     if (!std::isfinite(depth)) return;
+    if (static_cast<double>(D.at(ox, oy)) < static_cast<double>(depth) - hidden_depth) return;
     OutlineSample s;
     s.pixel = Eigen::Vector2d(u / k + crop.x0, v / k + crop.y0);
     s.point = unproject(u, v, depth);
@@ -43,13 +45,13 @@ std::vector<OutlineSample> outline_samples(const render::LabelRender& render, co
       if (!here_in && !here_out) continue;
       if (x + 1 < L.width) {
         const std::uint8_t right = L.at(x + 1, y);
-        if (here_in && in_set(outside, right)) add(x, y, x + 1.0, y + 0.5);
-        if (here_out && in_set(inside, right)) add(x + 1, y, x + 1.0, y + 0.5);
+        if (here_in && in_set(outside, right)) add(x, y, x + 1, y, x + 1.0, y + 0.5);
+        if (here_out && in_set(inside, right)) add(x + 1, y, x, y, x + 1.0, y + 0.5);
       }
       if (y + 1 < L.height) {
         const std::uint8_t below = L.at(x, y + 1);
-        if (here_in && in_set(outside, below)) add(x, y, x + 0.5, y + 1.0);
-        if (here_out && in_set(inside, below)) add(x, y + 1, x + 0.5, y + 1.0);
+        if (here_in && in_set(outside, below)) add(x, y, x, y + 1, x + 0.5, y + 1.0);
+        if (here_out && in_set(inside, below)) add(x, y + 1, x, y, x + 0.5, y + 1.0);
       }
     }
   }

@@ -163,6 +163,20 @@ FaceLabeling label_ict(const BlendshapeRig& rig, const RigDescription& desc) {
       adjacency[static_cast<size_t>(F(t, (k + 1) % 3))].push_back(F(t, k));
     }
   std::vector<int> side(static_cast<size_t>(V.rows()), 0);  // +1 upper, -1 lower, 0 unknown
+  // Seeds: the opening's chains and every candidate's (corners excluded), so the upper/lower split of
+  // the lips and lids follows the candidates' corners out from the opening; hop counts alone bend it
+  // away from the corner where the two sides' triangulations differ.
+  auto seed_candidates = [&](const char* upper, const char* lower, char which, std::deque<int>& queue) {
+    for (const auto& [name, value] : {std::pair<const char*, int>{upper, 1}, {lower, -1}})
+      if (auto it = desc.contours.find(name); it != desc.contours.end())
+        for (const ContourCandidate& c : it->second.candidates)
+          for (size_t i = 1; i + 1 < c.vertices.size(); ++i) {
+            const int v = c.vertices[i];
+            if (role[static_cast<size_t>(v)] != which || side[static_cast<size_t>(v)] != 0) continue;
+            side[static_cast<size_t>(v)] = value;
+            queue.push_back(v);
+          }
+  };
   auto spread = [&](const ict::SplitLoop& split, char which) {
     std::deque<int> queue;
     for (const auto& [chain, value] : {std::pair<const std::vector<int>*, int>{&split.upper, 1}, {&split.lower, -1}})
@@ -170,6 +184,9 @@ FaceLabeling label_ict(const BlendshapeRig& rig, const RigDescription& desc) {
         side[static_cast<size_t>((*chain)[i])] = value;
         queue.push_back((*chain)[i]);
       }
+    if (which == 1) seed_candidates("lip_upper", "lip_lower", which, queue);
+    if (which == 2) seed_candidates("lid_upper_R", "lid_lower_R", which, queue);
+    if (which == 3) seed_candidates("lid_upper_L", "lid_lower_L", which, queue);
     while (!queue.empty()) {
       const int v = queue.front();
       queue.pop_front();
@@ -184,6 +201,14 @@ FaceLabeling label_ict(const BlendshapeRig& rig, const RigDescription& desc) {
   spread(mouth.split, 1);
   spread(eyes[0].split, 2);
   spread(eyes[1].split, 3);
+  // A triangle with vertices on both sides straddles the split beyond the corners: skin, so the upper
+  // and lower labels never share an edge on one surface and meet only where the two sides touch or
+  // overlap (a roto artist's inner-lip and lid lines end at the corners).
+  auto straddles = [&](int a, int b, int c) {
+    const int lo = std::min({side[static_cast<size_t>(a)], side[static_cast<size_t>(b)], side[static_cast<size_t>(c)]});
+    const int hi = std::max({side[static_cast<size_t>(a)], side[static_cast<size_t>(b)], side[static_cast<size_t>(c)]});
+    return lo < 0 && hi > 0;
+  };
   auto upper_side = [&](int a, int b, int c, const OpeningSides& opening, const Eigen::Vector3d& centroid) {
     const int sum = side[static_cast<size_t>(a)] + side[static_cast<size_t>(b)] + side[static_cast<size_t>(c)];
     return sum != 0 ? sum > 0 : opening.side_of(centroid) > 0;
@@ -210,6 +235,8 @@ FaceLabeling label_ict(const BlendshapeRig& rig, const RigDescription& desc) {
       label = FaceLabel::teeth;
     } else if (kGumsTongue.contains(a)) {
       label = FaceLabel::mouth_interior;
+    } else if (all_same && ra != 0 && straddles(a, b, c)) {
+      label = FaceLabel::skin;
     } else if (all_same && ra == 1) {
       label = upper_side(a, b, c, mouth, centroid) ? FaceLabel::upper_lip : FaceLabel::lower_lip;
     } else if (ict::kMouthSocket.contains(a)) {

@@ -5,10 +5,13 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <set>
 #include <thread>
 
+#include "../../src/ict_parts.h"
+#include "oris/importer/sphere_fit.h"
 #include "oris/render/camera.h"
 #include "oris/synth/curve_noise.h"
 #include "oris/synth/curve_tracing.h"
@@ -22,7 +25,13 @@ namespace {
 using render::FaceLabel;
 
 constexpr double kCropMarginPx = 16.0;
-constexpr int kCropQuantumPx = 64;  // crop sizes rounded up to this, so framebuffers are rarely resized
+constexpr int kCropQuantumPx = 64;
+// outline_samples' hidden_depth, cm. Lids: an edge where the part beyond it (the eyeball, the other
+// lid) is nearer than the lid by more than 0.1 mm hides the lid's own edge. ICT's lips: the lip's edge
+// must be its occluding contour, the part beyond it at least 0.2 mm farther: ICT's closed lips run
+// into each other, and the line where the two meshes cross is on neither lip's edge loops
+// (docs/synth.md). The procedural face's lips touch without crossing: every edge is kept.
+constexpr double kHiddenDepthCm = 0.01, kIctLipHiddenDepthCm = -0.02;  // crop sizes rounded up to this, so framebuffers are rarely resized
 
 std::vector<int> vertices_of(const FaceLabeling& labeling, const Triangles& F, std::initializer_list<FaceLabel> which,
                              const std::function<bool(int)>& keep) {
@@ -50,7 +59,43 @@ ImageCrop quantized(const ImageCrop& crop, int width, int height) {
   return {x0, y0, w, h};
 }
 
+// ICT's cornea bulge pokes through the lid mesh where the gaze turns under a lid (ICT hides that with
+// its eye occlusion and blend meshes, which are not rendered), and the lids would be traced against
+// the bulge instead of along their margins. The curve renders therefore see each ICT eyeball with
+// every vertex pressed onto the frame's sclera sphere: the sphere fitted to the sclera behind the
+// bulge (its vertices more than 4 mm behind the neutral's front), which moves with the eye. Other
+// rigs' meshes are returned as they are. #V x 3, rig units.
+Vertices pressed_eyeballs(const SynthScene& scene, const Vertices& vertices) {
+  if (scene.labeling.preset != "ict" || vertices.rows() != ict::kVertexCount) return vertices;
+  constexpr int kScleraCount = 770;  // each eyeball range starts with its sclera; the iris follows
+  const double bulge = 0.4 * scene.cm;
+  const Vertices& neutral = scene.rig->neutral;
+  Vertices out = vertices;
+  for (const ict::VertexRange& eyeball : {ict::kEyeballL, ict::kEyeballR}) {
+    const int sclera_last = std::min(eyeball.last, eyeball.first + kScleraCount - 1);
+    double z_max = neutral(eyeball.first, 2);
+    for (int v = eyeball.first; v <= sclera_last; ++v) z_max = std::max(z_max, neutral(v, 2));
+    std::vector<int> behind;
+    for (int v = eyeball.first; v <= sclera_last; ++v)
+      if (neutral(v, 2) < z_max - bulge) behind.push_back(v);
+    if (behind.size() < 10) continue;
+    const SphereFit sphere = fit_sphere(vertices, behind);
+    for (int v = eyeball.first; v <= eyeball.last; ++v) {
+      const Eigen::Vector3d d = vertices.row(v).transpose() - sphere.center;
+      if (d.norm() > sphere.radius) out.row(v) = (sphere.center + sphere.radius * d.normalized()).transpose();
+    }
+  }
+  return out;
+}
+
 }  // namespace
+
+Vertices curve_render_vertices(const SynthScene& scene, const Vertices& vertices) { return pressed_eyeballs(scene, vertices); }
+
+double outline_hidden_depth(const SynthScene& scene, const CurveJob& job) {
+  if (job.contour.rfind("lip_", 0) != 0) return kHiddenDepthCm * scene.cm;
+  return scene.labeling.preset == "ict" ? kIctLipHiddenDepthCm * scene.cm : std::numeric_limits<double>::infinity();
+}
 
 render::OffscreenContext& SynthRenderers::crop(size_t i) {
   while (crops.size() <= i) crops.emplace_back(64, 64);
@@ -114,6 +159,7 @@ CaptureFrame synthesize_frame(const SynthScene& scene, const Vertices& vertices,
   if (debug) debug->assign(scene.cameras.size(), {});
   render::LabelRender labels;
   std::vector<Camera> cameras;
+  Vertices curve_vertices;  // the mesh the curve renders see (curve_render_vertices)
   for (size_t ci = 0; ci < scene.cameras.size(); ++ci) {
     const SynthCamera& sc = scene.cameras[ci];
     cameras.push_back(sc.camera);
@@ -128,6 +174,7 @@ CaptureFrame synthesize_frame(const SynthScene& scene, const Vertices& vertices,
       (*debug)[ci].markers = observe_markers(vertices, scene.markers, pin, depth, {}, unused);
     }
 
+    if (ci == 0) curve_vertices = curve_render_vertices(scene, vertices);
     SynthRandom curve_rng = SynthRandom::for_stream(options.seed, frame_index, static_cast<int>(ci), RandomStream::curve_noise);
     for (size_t crop_index = 0; crop_index < sc.crop_vertices.size(); ++crop_index) {
       bool rendered = false;
@@ -138,12 +185,13 @@ CaptureFrame synthesize_frame(const SynthScene& scene, const Vertices& vertices,
         if (!rendered) {
           crop = quantized(crop_around(pin, vertices, sc.crop_vertices[crop_index], kCropMarginPx), pin.width, pin.height);
           if (crop.width > 0)
-            gl.crop(crop_index).render_labels(vertices, L.rendered, L.rendered_labels, crop_camera(pin, crop),
+            gl.crop(crop_index).render_labels(curve_vertices, L.rendered, L.rendered_labels, crop_camera(pin, crop),
                                               options.curve_supersample, labels);
           rendered = true;
         }
         if (crop.width > 0) {
-          std::vector<OutlineSample> samples = outline_samples(labels, crop, job.inside, job.outside);
+          std::vector<OutlineSample> samples =
+              outline_samples(labels, crop, job.inside, job.outside, outline_hidden_depth(scene, job));
           parameterize_along_chain(samples, vertices, job.outline.chain, job.outline.middle_index);
           points = trace_outline(std::move(samples), job.span[0], job.span[1], options.curve_spacing_px);
         }

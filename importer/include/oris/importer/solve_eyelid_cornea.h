@@ -1,12 +1,15 @@
-// Eyelids on the cornea (paper 4.2, "Fitting 3D eyelid curves"): each traced lid point's camera ray is
-// cast onto the eye's cornea sphere (RigDescription::eyes), giving a 3D curve; the lid's chosen
-// occluding contour (the same choice as the 2D correspondence) is matched to it by end points and arc
-// length in 3D, and its vertices get 3D targets (eq. 2). A target between two lifted points (on the
-// polyline's chord) is moved back onto the sphere along its radius, so every target is on the cornea.
+// Eyelids on the eye (paper 4.2, "Fitting 3D eyelid curves"): the lids slide on the eyeball, so each
+// lid vertex of the chosen occluding contour keeps its distance from the eye's centre
+// (RigDescription::eyes). Its 2D target (the same correspondence as the 2D lid constraints:
+// contour_correspondence with the candidates fixed to the given choices) is lifted along its camera
+// ray onto the sphere about the eye's centre through the vertex, giving a 3D target (eq. 2) that
+// projects onto the 2D target. On the true mesh the 3D targets are as exact as the 2D ones (a lid's
+// occluding contour is usually a loop in front of the margin that touches the eye, off the eye's own
+// sphere by up to 2 mm on ICT-FaceKit, which is why a single sphere for all targets does not fit).
 //
-// A ray that misses the sphere by at most `miss_tolerance` cornea radii takes the sphere point nearest
-// to it (a lid traced just outside the cornea's outline, as at the canthi); a ray that misses by more is
-// skipped. A curve with fewer than 2 points left on the sphere gives no constraint.
+// A ray that misses the vertex's sphere by at most `miss_tolerance` eye radii takes the sphere point
+// nearest to it (a lid traced just outside the sphere's outline, as at the canthi); a ray that misses by
+// more gives no constraint for that vertex.
 #pragma once
 
 #include <Eigen/Core>
@@ -38,20 +41,21 @@ std::optional<Eigen::Vector3d> cast_onto_sphere(const CameraRay& ray, const Corn
 struct LidPointConstraint {
   int vertex = -1;                                   // rig vertex index
   int camera = -1;                                   // the camera that traced the curve
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // rig units, on the cornea
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // rig units, on the vertex's sphere about the eye
   double weight = 0.5;                               // omega
   std::string contour;                               // "lid_upper_L", ...
 };
 
 struct EyelidOptions {
   double weight = 0.5;          // omega of every constraint
-  double miss_tolerance = 0.1;  // cornea radii (cast_onto_sphere)
+  double miss_tolerance = 0.1;  // eye sphere radii (cast_onto_sphere)
 };
 
 // The 3D lid constraints of `frame`: every lid curve (a contour with an eye in `desc`, whose eye has a
-// cornea) uses `choices` (ContourCorrespondence::choices of the same frame) for its candidate, or
+// sphere) uses `choices` (ContourCorrespondence::choices of the same frame) for its candidate, or
 // choose_candidate on V when it has none. Curves whose camera is unknown throw InputError naming `file`.
-//   V  #V x 3, the mesh whose vertex positions define the chain's arc length, rig units
+//   V  #V x 3, the mesh that is projected for the correspondence and gives each vertex's distance
+//      from the eye's centre, rig units
 std::vector<LidPointConstraint> eyelid_cornea_constraints(const ContourSetup& setup, const RigDescription& desc,
                                                           const std::vector<Camera>& cameras, const CaptureFrame& frame,
                                                           const Vertices& V, const ContourChoices& choices,

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -29,9 +30,13 @@ struct OutlineSample {
 // A sample on every edge between two 4-neighbour pixels of `render`, one of an `inside` label and the
 // other of an `outside` label (bit sets of label values: bit k = label k), at the edge's midpoint: the
 // edge is within half a supersampled pixel of the true outline. `render` is a render of
-// crop_camera(camera, crop); pixels are mapped back to the original image.
+// crop_camera(camera, crop); pixels are mapped back to the original image. An edge whose outside pixel
+// is nearer to the camera than its inside pixel by more than `hidden_depth` (rig units along the
+// optical axis) gives no sample: there the inside part's own edge is hidden behind the other part (the
+// other lip or lid, teeth) and the line seen is that part's outline, not the inside part's.
 std::vector<OutlineSample> outline_samples(const render::LabelRender& render, const ImageCrop& crop,
-                                           std::uint32_t inside, std::uint32_t outside);
+                                           std::uint32_t inside, std::uint32_t outside,
+                                           double hidden_depth = std::numeric_limits<double>::infinity());
 
 // Sets each sample's s from the nearest point of `chain` (vertex indices into `vertices`, the frame's
 // mesh, rig units; from s = 0 to s = 1): s follows arc length along the chain, 0.5 at chain[middle]

@@ -74,6 +74,15 @@ struct SynthRenderers {
   render::OffscreenContext& crop(size_t i);
 };
 
+// The mesh the curve renders see (docs/synth.md): `vertices` (#V x 3, rig units) with, on ICT-FaceKit,
+// each eyeball pressed onto the sphere of its sclera behind the cornea bulge, fitted on this frame
+// (the bulge pokes through ICT's lid mesh where the gaze turns under a lid). Other rigs: unchanged.
+Vertices curve_render_vertices(const SynthScene& scene, const Vertices& vertices);
+
+// outline_samples' hidden_depth for `job` (rig units): lids 0.1 mm; ICT's lips -0.2 mm (their edge must
+// be their occluding contour: ICT's closed lips run into each other); other lips infinite.
+double outline_hidden_depth(const SynthScene& scene, const CurveJob& job);
+
 // One frame: `vertices` is the frame's true mesh (#V x 3, rig units); noise from the streams of
 // `frame_index` (the frame's position in the shot, so a frame's noise does not depend on the others).
 // `debug`, when given, receives each camera's noise-free observations.
