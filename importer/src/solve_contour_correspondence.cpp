@@ -145,7 +145,7 @@ ContourCorrespondence contour_correspondence(const ContourSetup& setup, const st
     throw std::invalid_argument("contour_correspondence: projection_mesh must have V's vertex count");
   ContourCorrespondence out;
   std::vector<Eigen::Vector3d> centres;
-  for (const Camera& c : cameras) centres.push_back(projection_centre(c.projection));
+  for (const Camera& c : cameras) centres.push_back(camera_centre(c.projection));
   for (size_t ci = 0; ci < frame.curves.size(); ++ci) {
     const CurveTrack& curve = frame.curves[ci];
     const std::string path = "frames[frame " + std::to_string(frame.frame) + "].curves[" + std::to_string(ci) + "]";

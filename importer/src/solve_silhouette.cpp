@@ -13,11 +13,6 @@ SilhouetteTopology silhouette_topology(const Triangles& F) {
   return t;
 }
 
-Eigen::Vector3d projection_centre(const Projection& P) {
-  const Eigen::Matrix3d M = P.leftCols<3>();
-  return -M.partialPivLu().solve(P.col(3));
-}
-
 bool triangle_faces(const Vertices& V, const Triangles& F, int t, const Eigen::Vector3d& C) {
   const Eigen::Vector3d a = V.row(F(t, 0)).transpose();
   const Eigen::Vector3d b = V.row(F(t, 1)).transpose();

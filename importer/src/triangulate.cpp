@@ -5,11 +5,6 @@
 
 namespace oris {
 
-Eigen::Vector2d project(const Projection& P, const Eigen::Vector3d& X) {
-  const Eigen::Vector3d h = P.leftCols<3>() * X + P.col(3);
-  return h.head<2>() / h.z();
-}
-
 Eigen::Vector3d triangulate(const std::vector<Projection>& cameras, const std::vector<Eigen::Vector2d>& pixels) {
   if (cameras.size() < 2 || cameras.size() != pixels.size())
     throw std::invalid_argument("triangulate: needs at least 2 cameras, one pixel each");

@@ -123,8 +123,7 @@ TEST(SolveSilhouette, SphereTrianglesAreOutwardAndTheEquatorIsTheRimSeenFromTheP
 TEST(SolveSilhouette, ProjectionCentreIsTheCameraCentre) {
   const Eigen::Vector3d C(3.0, -2.0, 40.0);
   const Projection P = 2.5 * look_at_origin(C, Eigen::Vector3d::UnitY());
-  EXPECT_LT((projection_centre(P) - C).norm(), 1e-9);
-  EXPECT_LT((projection_centre(P) - render::camera_centre(P)).norm(), 1e-9);
+  EXPECT_LT((camera_centre(P) - C).norm(), 1e-9);
 }
 
 // ---- The procedural face's rolled lips ----
@@ -206,7 +205,7 @@ TEST(SolveContours, RolledUpperLipPicksTheCandidateOnTheTracedOutline) {
     ASSERT_EQ(debug.size(), p.cameras.size());
     for (size_t c = 0; c < p.cameras.size(); ++c) {
       const CurveTrack& curve = upper_lip_curve(debug, c);
-      const int chosen = choose_candidate(p.setup, "lip_upper", V, projection_centre(p.cameras[c].projection), curve.span);
+      const int chosen = choose_candidate(p.setup, "lip_upper", V, camera_centre(p.cameras[c].projection), curve.span);
       ASSERT_GE(chosen, 0);
       const double chosen_px = candidate_distance(p, V, p.cameras[c], curve, chosen);
       EXPECT_LT(chosen_px, 2.0) << label << " camera " << c << " candidate " << chosen;
@@ -224,7 +223,7 @@ TEST(SolveContours, RolledUpperLipPicksTheCandidateOnTheTracedOutline) {
   }
   // Rolled in is inward (towards the cavity, higher ring index) of neutral, rolled out outward.
   const Vertices in = p.pose({{"mouthRollUpper", 1.0}}), out = p.pose({{"mouthRollOutUpper", 1.0}});
-  const Eigen::Vector3d C = projection_centre(p.cameras[0].projection);
+  const Eigen::Vector3d C = camera_centre(p.cameras[0].projection);
   EXPECT_LT(choose_candidate(p.setup, "lip_upper", in, C, {0.5, 1.0}), neutral_choice[0]);
   EXPECT_GT(choose_candidate(p.setup, "lip_upper", out, C, {0.5, 1.0}), neutral_choice[0]);
 }

@@ -1,5 +1,7 @@
 #include "oris/render/camera.h"
 
+#include "oris/importer/camera_projection.h"
+
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -70,17 +72,11 @@ PinholeCamera make_look_at_camera(const Intrinsics& k, int width, int height, co
   return c;
 }
 
-Eigen::Vector2d project(const Projection& p, const Eigen::Vector3d& x) {
-  const Eigen::Vector3d h = p * x.homogeneous();
-  return h.head<2>() / h.z();
-}
+Eigen::Vector2d project(const Projection& p, const Eigen::Vector3d& x) { return oris::project(p, x); }
 
 double camera_depth(const Projection& p, const Eigen::Vector3d& x) { return normalized(p).row(2).dot(x.homogeneous()); }
 
-Eigen::Vector3d camera_centre(const Projection& p) {
-  const Eigen::Matrix3d m = p.leftCols<3>();
-  return -m.partialPivLu().solve(p.col(3));
-}
+Eigen::Vector3d camera_centre(const Projection& p) { return oris::camera_centre(p); }
 
 Eigen::Vector3d optical_axis(const Projection& p) { return normalized(p).block<1, 3>(2, 0).transpose(); }
 

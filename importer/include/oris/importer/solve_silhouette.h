@@ -6,7 +6,7 @@
 // part (a lip, a lid) that no other part hides from a helmet camera.
 //
 //   SilhouetteTopology topo = silhouette_topology(rig.triangles);          // once per shot
-//   Eigen::Vector3d C = projection_centre(camera.projection);
+//   Eigen::Vector3d C = camera_centre(camera.projection)  // camera_projection.h;
 //   int n = count_silhouette_edges(topo, V, C, candidate.vertices);
 #pragma once
 
@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "oris/importer/blendshape_rig.h"
+#include "oris/importer/camera_projection.h"
 #include "oris/importer/capture.h"
 #include "oris/importer/mesh_topology.h"
 
@@ -29,8 +30,6 @@ struct SilhouetteTopology {
 
 SilhouetteTopology silhouette_topology(const Triangles& F);
 
-// The camera centre of P (its null vector: C = -M^-1 p4 for P = [M | p4]), rig units.
-Eigen::Vector3d projection_centre(const Projection& P);
 
 // Whether triangle t of F faces the point C (rig units): (C - a) . ((b - a) x (c - a)) > 0. A
 // degenerate (zero-area) triangle faces nothing.

@@ -4,12 +4,10 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "oris/importer/camera_projection.h"
 #include "oris/importer/capture.h"
 
 namespace oris {
-
-// Pixel position of rig-space point X through P ([u w, v w, w]^T = P [X, 1]^T). w must be > 0.
-Eigen::Vector2d project(const Projection& P, const Eigen::Vector3d& X);
 
 // The point minimizing the squared reprojection error (pixels^2) of `pixels[i]` through `cameras[i]`
 // (at least 2): linear DLT, then Gauss-Newton on the reprojection error. Rig units.
