@@ -260,6 +260,19 @@ void ShotSolver::solve_step1(const CaptureFrame& raw_frame, ShotState& state, St
   }
   r.weights = fit.weights;
 
+  if (options_.contours && options_.correctives && !job.lips.empty()) {
+    // Step 2's lip targets: the same candidates, matched again on this frame's fit (nearer the result
+    // than V_0, so the arc-length correspondence is truer).
+    const Clock::time_point stage = Clock::now();
+    ContourOptions contour_options;
+    contour_options.weight = 1.0;
+    contour_options.fixed = &choices;
+    contour_options.lids = false;
+    const ContourCorrespondence correspondence =
+        contour_correspondence(contour_setup_, capture_.cameras, frame, job.blend, choices, contour_options, capture_file_);
+    job.lips = as_point_constraints(correspondence.points, capture_.cameras);
+    r.times.constraints_ms += ms_since(stage);
+  }
   if (options_.contours && options_.correctives && options_.corrective.lids > 0.0) {
     const Clock::time_point stage = Clock::now();
     EyelidOptions lid_options;
