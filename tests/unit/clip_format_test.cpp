@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "byte_corruption.h"
+
 namespace {
 
 using nlohmann::json;
@@ -318,18 +320,8 @@ TEST(ClipFormat, ReaderRefusesCorruptCorrectiveVertices) {
 TEST(ClipFormat, SurvivesTruncatedAndCorruptedFiles) {
   const std::string glb = encode_clip_glb(small_clip(true));
   for (size_t n = 0; n < glb.size(); ++n) EXPECT_THROW(read(glb.substr(0, n)), GltfError) << n << " bytes";
+  EXPECT_GT(oris::test::count_rejected_random_edits<GltfError>(glb, 500, 11, [](const std::string& b) { read(b); }), 0);
   std::mt19937 rng(11);
-  int errors = 0;
-  for (int trial = 0; trial < 500; ++trial) {
-    std::string bad = glb;
-    for (int k = 0; k < 3; ++k) bad[rng() % bad.size()] = static_cast<char>(rng() & 0xFF);
-    try {
-      read(bad);
-    } catch (const GltfError&) {
-      ++errors;
-    }
-  }
-  EXPECT_GT(errors, 0);
   uint32_t json_length;
   std::memcpy(&json_length, glb.data() + 12, 4);
   std::uniform_int_distribution<size_t> in_json(20, 20 + json_length - 1);

@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
+
+#include "byte_corruption.h"
 #include <vector>
 
 namespace {
@@ -485,18 +487,7 @@ TEST(GltfMeshErrors, SurvivesTruncatedAndCorruptedFiles) {
       }
     }
   }
-  std::mt19937 rng(7);
-  int errors = 0;
-  for (int trial = 0; trial < 3000; ++trial) {
-    std::string bad = glb;
-    for (int k = 0; k < 3; ++k) bad[rng() % bad.size()] = static_cast<char>(rng() & 0xFF);
-    try {
-      read(bad);
-    } catch (const GltfError&) {
-      ++errors;
-    }
-  }
-  EXPECT_GT(errors, 0);
+  EXPECT_GT(oris::test::count_rejected_random_edits<GltfError>(glb, 3000, 7, [&](const std::string& b) { read(b); }), 0);
 }
 
 // --- writing ---
