@@ -2,7 +2,7 @@
 file(GLOB ORIS_IMPORTER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(oris_importer STATIC ${ORIS_IMPORTER_SOURCES})
 target_include_directories(oris_importer PUBLIC include)
-target_link_libraries(oris_importer PUBLIC Eigen3::Eigen oris_runtime PRIVATE oris_gltf nlohmann_json::nlohmann_json)
+target_link_libraries(oris_importer PUBLIC Eigen3::Eigen oris_runtime oris_gltf PRIVATE nlohmann_json::nlohmann_json)
 
 # oris_render: headless OpenGL rendering through OSMesa (no window, no display).
 file(GLOB ORIS_RENDER_SOURCES CONFIGURE_DEPENDS render/src/*.cpp)

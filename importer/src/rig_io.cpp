@@ -1,5 +1,5 @@
-// glTF rigs (load_rig_gltf, save_rig_glb of rig_io.h) on top of oris_gltf, whose GltfError becomes
-// InputError here.
+// glTF rigs (load_rig_gltf, save_rig_glb of rig_io.h; rig_gltf_mesh of rig_gltf_mesh.h) on top of
+// oris_gltf, whose GltfError becomes InputError here.
 #include "oris/importer/rig_io.h"
 
 #include <cmath>
@@ -7,6 +7,7 @@
 #include "oris/gltf/gltf_mesh.h"
 #include "oris/importer/atomic_file.h"
 #include "oris/importer/input_error.h"
+#include "oris/importer/rig_gltf_mesh.h"
 
 namespace oris {
 
@@ -34,20 +35,19 @@ BlendshapeRig load_rig_gltf(const std::string& path, const std::string& mesh_nam
   return rig;
 }
 
-void save_rig_glb(const BlendshapeRig& rig, const std::string& path, const std::string& mesh_name) {
+gltf::GltfMesh rig_gltf_mesh(const BlendshapeRig& rig, double scale, const std::string& mesh_name,
+                             const std::string& path) {
   const Eigen::Index vertex_count = rig.neutral.rows();
   if (vertex_count == 0) throw InputError(path, "rig.neutral", "at least one vertex");
   if (rig.deltas.size() != rig.shape_names.size())
     throw InputError(
         path, "rig.deltas",
         std::to_string(rig.shape_names.size()) + " shapes, one per name, found " + std::to_string(rig.deltas.size()));
-  if (!(std::isfinite(rig.unit_m) && rig.unit_m > 0)) throw InputError(path, "rig.unit_m", "a positive number");
   gltf::GltfMesh mesh;
   mesh.name = mesh_name;
-  mesh.unit_m = rig.unit_m;
   mesh.positions.resize(static_cast<size_t>(vertex_count) * 3);
   Eigen::Map<Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>>(mesh.positions.data(), vertex_count, 3) =
-      rig.neutral.cast<float>();
+      (scale * rig.neutral).cast<float>();
   mesh.indices.resize(static_cast<size_t>(rig.triangles.size()));
   for (size_t i = 0; i < mesh.indices.size(); ++i) {
     const int v = rig.triangles.data()[i];
@@ -64,8 +64,15 @@ void save_rig_glb(const BlendshapeRig& rig, const std::string& path, const std::
                        std::to_string(vertex_count) + " rows, found " + std::to_string(rig.deltas[s].rows()));
     mesh.target_deltas[s].resize(static_cast<size_t>(vertex_count) * 3);
     Eigen::Map<Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>>(mesh.target_deltas[s].data(), vertex_count,
-                                                                         3) = rig.deltas[s].cast<float>();
+                                                                         3) = (scale * rig.deltas[s]).cast<float>();
   }
+  return mesh;
+}
+
+void save_rig_glb(const BlendshapeRig& rig, const std::string& path, const std::string& mesh_name) {
+  if (!(std::isfinite(rig.unit_m) && rig.unit_m > 0)) throw InputError(path, "rig.unit_m", "a positive number");
+  gltf::GltfMesh mesh = rig_gltf_mesh(rig, 1.0, mesh_name, path);
+  mesh.unit_m = rig.unit_m;
   std::string bytes;
   try {
     bytes = gltf::encode_rig_glb(mesh);
