@@ -7,9 +7,9 @@
 #include <string>
 
 #include "arg_parser.h"
+#include "clip_file.h"
 #include "commands.h"
 #include "oris/gltf/clip.h"
-#include "oris/importer/input_error.h"
 
 namespace oris::cli {
 
@@ -19,12 +19,7 @@ int run_inspect(int argc, char** argv) {
   args.flag("json", "print it as JSON instead of text");
   if (!args.parse(argc, argv)) return 0;
   const std::string path = args.get("clip");
-  gltf::Clip clip;
-  try {
-    clip = gltf::read_clip(path);
-  } catch (const gltf::GltfError& e) {
-    throw InputError(e.file(), e.field(), e.expected());
-  }
+  const gltf::Clip clip = read_clip_file(path);
   std::error_code ec;
   const auto file_bytes = static_cast<double>(std::filesystem::file_size(path, ec));
   const gltf::GltfMesh& m = clip.mesh;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "arg_parser.h"
+#include "clip_file.h"
 #include "commands.h"
 #include "oris/gltf/clip.h"
 #include "oris/importer/atomic_file.h"
@@ -25,14 +26,6 @@ struct Chunk {
   std::string file;
   gltf::Clip clip;
 };
-
-gltf::Clip read_chunk(const std::string& file) {
-  try {
-    return gltf::read_clip(file);
-  } catch (const gltf::GltfError& e) {
-    throw InputError(e.file(), e.field(), e.expected());
-  }
-}
 
 std::string frames_text(const gltf::Clip& c) {
   return std::to_string(c.start_frame) + "-" + std::to_string(int64_t{c.start_frame} + c.frame_count - 1);
@@ -78,7 +71,7 @@ int run_merge(int argc, char** argv) {
   if (!args.parse(argc, argv)) return 0;
 
   std::vector<Chunk> chunks;
-  for (const std::string& file : args.list("CHUNK.glb")) chunks.push_back({file, read_chunk(file)});
+  for (const std::string& file : args.list("CHUNK.glb")) chunks.push_back({file, read_clip_file(file)});
   std::stable_sort(chunks.begin(), chunks.end(),
                    [](const Chunk& a, const Chunk& b) { return a.clip.start_frame < b.clip.start_frame; });
   for (size_t i = 1; i < chunks.size(); ++i) {
@@ -118,18 +111,12 @@ int run_merge(int argc, char** argv) {
   merged.provenance_json = provenance.dump();
 
   const std::string out = args.get("out");
-  std::string bytes;
-  try {
-    bytes = gltf::encode_clip_glb(merged);
-  } catch (const gltf::GltfError& e) {
-    throw InputError(out, e.field(), e.expected());
-  }
   std::error_code ec;
   if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path(), ec);
-  write_file_atomically(out, bytes);
+  write_clip_file(merged, out);
   std::printf("%s: %zu chunks, frames %s, %d frames, %zu targets%s, %zu bytes\n", out.c_str(), chunks.size(),
               frames_text(merged).c_str(), merged.frame_count, merged.mesh.target_count(),
-              merged.correctives ? ", correctives" : "", bytes.size());
+              merged.correctives ? ", correctives" : "", static_cast<size_t>(fs::file_size(out)));
   return 0;
 }
 

@@ -10,15 +10,16 @@
 #include <vector>
 
 #include "arg_parser.h"
+#include "clip_file.h"
 #include "commands.h"
 #include "oris/gltf/clip.h"
-#include "oris/gltf/gltf_mesh.h"
 #include "oris/importer/atomic_file.h"
 #include "oris/importer/capture_io.h"
 #include "oris/importer/input_error.h"
 #include "oris/importer/point_cache_io.h"
 #include "oris/importer/progress.h"
 #include "oris/importer/rig_description_io.h"
+#include "oris/importer/rig_gltf_mesh.h"
 #include "oris/importer/solve_shot.h"
 #include "oris/importer/weights_csv_io.h"
 #include "solve_report.h"
@@ -51,28 +52,6 @@ std::vector<std::string> holdout_names(const std::string& value, const RigDescri
   std::vector<std::string> names;
   for (long i = 0; i < k; ++i) names.push_back(desc.markers[static_cast<size_t>(i * n / k + n / (2 * k))].name);
   return names;
-}
-
-// The rig as the clip's mesh: positions and deltas in metres.
-gltf::GltfMesh clip_mesh(const BlendshapeRig& rig, double unit_m) {
-  gltf::GltfMesh mesh;
-  mesh.name = "actor";
-  const int v = rig.vertex_count();
-  mesh.positions.resize(static_cast<size_t>(v) * 3);
-  for (int i = 0; i < v; ++i)
-    for (int c = 0; c < 3; ++c) mesh.positions[static_cast<size_t>(3 * i + c)] = static_cast<float>(rig.neutral(i, c) * unit_m);
-  mesh.indices.resize(static_cast<size_t>(rig.triangles.rows()) * 3);
-  for (Eigen::Index t = 0; t < rig.triangles.rows(); ++t)
-    for (int c = 0; c < 3; ++c) mesh.indices[static_cast<size_t>(3 * t + c)] = static_cast<uint32_t>(rig.triangles(t, c));
-  mesh.target_names = rig.shape_names;
-  for (const Vertices& d : rig.deltas) {
-    std::vector<float> delta(static_cast<size_t>(v) * 3);
-    for (int i = 0; i < v; ++i)
-      for (int c = 0; c < 3; ++c) delta[static_cast<size_t>(3 * i + c)] = static_cast<float>(d(i, c) * unit_m);
-    mesh.target_deltas.push_back(std::move(delta));
-  }
-  mesh.unit_m = 1.0;
-  return mesh;
 }
 
 }  // namespace
@@ -179,7 +158,8 @@ int run_solve(int argc, char** argv) {
   const auto shapes = static_cast<size_t>(rig.shape_count());
   const size_t corrective_count = solver.corrective_vertices().size();
   gltf::Clip clip;
-  clip.mesh = clip_mesh(rig, desc.unit_m);
+  clip.mesh = rig_gltf_mesh(rig, desc.unit_m, "actor", rig_path);  // metres
+  clip.mesh.unit_m = 1.0;
   clip.fps = capture.fps;
   clip.time_origin_frame = capture.first_frame;
   clip.start_frame = first;
@@ -223,11 +203,7 @@ int run_solve(int argc, char** argv) {
   nlohmann::ordered_json provenance = report.provenance();
   provenance["pre_roll"] = first - solve_from;
   clip.provenance_json = provenance.dump();
-  try {
-    write_file_atomically(out_path, gltf::encode_clip_glb(clip));
-  } catch (const gltf::GltfError& e) {
-    throw InputError(out_path, e.field(), e.expected());
-  }
+  write_clip_file(clip, out_path);
   if (pc2) pc2->commit();
   if (args.has("weights-csv")) write_weights_csv(table, args.get("weights-csv"));
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
