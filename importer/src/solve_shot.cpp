@@ -46,7 +46,6 @@ void split_holdout(const CaptureFrame& frame, const std::set<std::string>& holdo
   kept = frame;
   held = CaptureFrame{};
   held.frame = frame.frame;
-  if (holdout.empty()) return;
   for (auto& [camera, dots] : kept.markers)
     for (auto it = dots.begin(); it != dots.end();)
       if (holdout.count(it->first)) {
@@ -134,6 +133,7 @@ ShotSolver::ShotSolver(const BlendshapeRig& rig, const RigDescription& desc, con
                                    [&](const MarkerPoint& m) { return m.name == name; });
     if (!known) throw InputError("options", "--holdout-markers", "expected marker names of the rig, got \"" + name + "\"");
   }
+  holdout_.insert(options_.holdout_markers.begin(), options_.holdout_markers.end());
   validate_capture(capture, capture_file);
   validate_capture_against_rig(capture, desc, capture_file);
 
@@ -176,10 +176,13 @@ void ShotSolver::solve_step1(const CaptureFrame& raw_frame, ShotState& state, St
     state.corrective = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(corrective_vertices_.size()), 3);
   }
 
-  const std::set<std::string> holdout(options_.holdout_markers.begin(), options_.holdout_markers.end());
-  CaptureFrame frame, held;
-  split_holdout(raw_frame, holdout, frame, held);
-  job.holdout = frame_point_constraints(capture_, held, desc_, 1.0, 0.0, capture_file_);
+  // Without held-out markers the frame is used as it is, not copied.
+  CaptureFrame kept, held;
+  if (!holdout_.empty()) {
+    split_holdout(raw_frame, holdout_, kept, held);
+    job.holdout = frame_point_constraints(capture_, held, desc_, 1.0, 0.0, capture_file_);
+  }
+  const CaptureFrame& frame = holdout_.empty() ? raw_frame : kept;
 
   if (!tracks_anything(frame, options_.contours)) {
     r.carried = true;

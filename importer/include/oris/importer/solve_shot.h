@@ -25,6 +25,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -151,6 +152,7 @@ class ShotSolver {
   const Capture& capture_;
   SolveOptions options_;
   std::string capture_file_;
+  std::set<std::string> holdout_;  // options_.holdout_markers
   double image_scale_ = 1.0, square_scale_ = 1.0;
   std::vector<int> shapes_;
   std::vector<int> corrective_vertices_;
