@@ -1,10 +1,12 @@
 # oris_runtime: the in-game library. Depends on the C++ standard library only.
-add_library(oris_runtime STATIC src/version.cpp)
+file(GLOB ORIS_RUNTIME_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+add_library(oris_runtime STATIC ${ORIS_RUNTIME_SOURCES})
 target_include_directories(oris_runtime PUBLIC ${PROJECT_SOURCE_DIR}/sdk/include)
 target_compile_definitions(oris_runtime PRIVATE ORIS_VERSION_STRING="${PROJECT_VERSION}")
 
 # oris_gltf: glTF 2.0 loading and writing (tinygltf), its own library so the runtime core never sees JSON.
+# It links the runtime core to validate the corrective stream a clip carries.
 file(GLOB ORIS_GLTF_SOURCES CONFIGURE_DEPENDS gltf/src/*.cpp)
 add_library(oris_gltf STATIC ${ORIS_GLTF_SOURCES})
 target_include_directories(oris_gltf PUBLIC gltf/include)
-target_link_libraries(oris_gltf PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+target_link_libraries(oris_gltf PUBLIC oris_runtime PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

@@ -6,11 +6,18 @@
 //     float POSITION morph target per rig shape, mesh.extras.targetNames, mesh.extras.oris_unit_m = 1;
 //   - animation "performance": one channel, path "weights" on that node, LINEAR sampler; input times
 //     (start_frame + i - time_origin_frame) / fps seconds, output frame_count x #targets floats;
-//   - correctives in the vendor extension ORIS_corrective_deltas on the node (listed in extensionsUsed,
-//     never in extensionsRequired): {"version": 1, "codec": "raw", "vertices": accessor (uint32 SCALAR,
-//     increasing), "deltas": accessor (float VEC3, frame_count x #vertices, frame-major)};
+//   - the portable correctives (when present): 1 + P more float POSITION morph targets after the rig's
+//     shapes, named "oris_corrective_offset", "oris_corrective_000", ...; their weights follow the
+//     shapes' in the same sampler output (the offset's is always 1, the others in [0, 1]), so any glTF
+//     viewer plays the corrected performance; extras.oris_clip.portable_correctives = {"first_target":
+//     #shapes, "targets": 1 + P, "max_error_mm"};
+//   - the exact correctives in the vendor extension ORIS_corrective_deltas on the node (listed in
+//     extensionsUsed, never in extensionsRequired): {"version": 1, "codec": "raw" | "pca_residual",
+//     "vertices": accessor (uint32 SCALAR, increasing), and for "raw" "deltas": accessor (float VEC3,
+//     frame_count x #vertices, frame-major), for "pca_residual" "stream": bufferView (the bytes of
+//     sdk/include/oris/corrective_stream.h), "tolerance_mm", "max_error_mm"};
 //   - root extras.oris_clip: {"version", "fps", "time_origin_frame", "start_frame", "frame_count",
-//     "unit_m": 1, "provenance": <provenance_json>}.
+//     "unit_m": 1, "provenance": <provenance_json>, "portable_correctives"?}.
 // Everything is in metres. Standard library only in this header.
 #pragma once
 
@@ -23,10 +30,22 @@
 
 namespace oris::gltf {
 
-// Per-frame corrective deltas on a fixed set of vertices, uncompressed ("raw" codec).
+// Per-frame corrective deltas on a fixed set of vertices: codec "raw" (float32 deltas) or
+// "pca_residual" (the exact stream, sdk/include/oris/corrective_stream.h).
 struct ClipCorrectives {
   std::vector<uint32_t> vertices;  // #C vertex indices the corrective may move, strictly increasing, < #V
-  std::vector<float> deltas;       // frame_count x #C x 3, metres, frame-major
+  std::string codec = "raw";       // "raw" | "pca_residual"
+  std::vector<float> deltas;       // raw: frame_count x #C x 3, metres, frame-major; else empty
+  std::string stream;              // pca_residual: the stream's bytes (frame_count frames, #C vertices)
+  double tolerance_mm = 0;         // pca_residual: the max per-vertex error it was encoded to
+  double max_error_mm = 0;         // pca_residual: the max error measured at encode time
+};
+
+// The corrective as plain morph targets, for viewers that know no extension (corrective_encoder.h).
+struct ClipPortableCorrectives {
+  std::vector<std::vector<float>> target_deltas;  // 1 + P of #V x 3 floats, metres; [0] the offset
+  std::vector<float> weights;                     // frame_count x (1 + P), frame-major, in [0, 1]; [., 0] = 1
+  double max_error_mm = 0;                        // measured at encode time against the solve
 };
 
 struct Clip {
@@ -38,6 +57,7 @@ struct Clip {
   int frame_count = 0;              // samples, >= 1
   std::vector<float> weights;       // frame_count x #targets, frame-major
   std::optional<ClipCorrectives> correctives;
+  std::optional<ClipPortableCorrectives> portable;  // written after the rig's targets (see the layout)
   std::string provenance_json = "{}";  // a JSON object: rig, capture, solve options (kept verbatim)
 };
 
@@ -53,7 +73,9 @@ std::string encode_clip_glb(const Clip& clip);
 // against what the file holds; a malformed or hostile file throws GltfError naming the file and field.
 // The weights, times and corrective accessors must be dense (a bufferView, not sparse) and FLOAT (the
 // vertices: any unsigned integer type); the sampler may be LINEAR or STEP; each time must agree with
-// (start_frame + i - time_origin_frame) / fps of extras.oris_clip to 1/1000 frame. Only codec "raw".
+// (start_frame + i - time_origin_frame) / fps of extras.oris_clip to 1/1000 frame. A "pca_residual"
+// stream is fully validated (CorrectiveStream::parse) and must match frame_count and #vertices. The
+// portable targets, when extras say so, are split off mesh.target_* into `portable`.
 // mesh.normals is left empty (as read_gltf_mesh does).
 Clip read_clip(const std::string& path, const std::string& node_name = "");
 Clip read_clip_from_memory(const std::string& bytes, const std::string& path_for_errors,

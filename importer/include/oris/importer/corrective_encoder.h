@@ -1,0 +1,62 @@
+// Compressing a shot's per-frame corrective deltas for the performance clip (issue 5), two ways:
+//   - exact: the "pca_residual" stream the runtime decodes (sdk/include/oris/corrective_stream.h): a
+//     per-shot mean and rank-R PCA basis (int16 for the leading columns, int8 where that moves no
+//     component by more than int8_budget_mm), float32 coefficients per frame, and each frame's residual
+//     rounded to a grid fine enough that every vertex's Euclidean error is <= tolerance_mm;
+//   - portable: extra glTF morph targets any viewer plays without knowing an extension: one offset
+//     target at weight 1 and P basis targets whose weights stay in [0, 1] (the PCA coefficients remapped:
+//     target_k = (hi_k - lo_k) b_k, weight_k = (c_k - lo_k) / (hi_k - lo_k), the lo_k b_k folded into the
+//     offset), on the vertices whose corrective ever exceeds half the portable tolerance (elsewhere the
+//     targets are zero, so sparse in the file); P is the smallest rank whose max error over every
+//     frame and vertex is <= portable_tolerance_mm, up to max_portable_rank.
+// Both are measured against the input at encode time; the numbers go to the clip's extras and the
+// solve report. Uses Eigen (the shot's Gram matrix and its eigen-decomposition).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace oris {
+
+struct CorrectiveEncodeOptions {
+  double tolerance_mm = 0.1;            // exact stream: max per-vertex Euclidean error, mm, > 0
+  int max_rank = 48;                    // exact stream: the largest basis rank tried (decode time grows with it)
+  int rank = -1;                        // exact stream: >= 0 forces this rank; -1 picks the smallest stream
+                                        // among ranks 0, 8, 16, ... max_rank
+  double int8_budget_mm = 0.01;         // a column is int8 when its rounding moves no component by more
+  bool portable = true;                 // also build the portable morph targets
+  double portable_tolerance_mm = 0.5;   // portable: max per-vertex Euclidean error, mm, > 0
+  int max_portable_rank = 128;
+  int threads = 1;                      // worker threads for the encode (results identical for any count)
+};
+
+// The portable part: morph targets on the clip's mesh, in addition to the rig's shapes.
+struct PortableCorrectiveTargets {
+  std::vector<uint32_t> vertices;          // K <= C: the vertices the targets move (mesh indices, increasing)
+  std::vector<std::vector<float>> deltas;  // 1 + P targets of K x 3 floats, metres; [0] is the offset
+  std::vector<float> weights;              // frame_count x (1 + P), frame-major, each in [0, 1]; column 0 is 1
+  double max_error_mm = 0;                 // measured: max over frames and all C vertices, float32 evaluation
+  double p99_error_mm = 0;
+};
+
+struct EncodedCorrectives {
+  std::string stream;             // the exact stream's bytes
+  int rank = 0;                   // exact stream's basis rank
+  int int16_columns = 0;
+  double max_error_mm = 0;        // exact stream, measured by decoding every frame with CorrectiveStream
+  double p99_error_mm = 0;
+  size_t residual_bytes = 0;
+  PortableCorrectiveTargets portable;  // empty when options.portable is false
+  double encode_seconds = 0;      // wall time of the whole encode
+};
+
+// Encodes frame_count frames of C = vertices.size() corrective deltas (deltas: frame_count x C x 3
+// floats, metres, frame-major). `vertices` are the mesh vertex indices of the C corrective vertices
+// (kept for the portable targets' index list). Throws std::invalid_argument on inconsistent sizes,
+// non-finite values or bad options; std::runtime_error if the measured exact error exceeds the
+// tolerance (a bug, never expected).
+EncodedCorrectives encode_correctives(const std::vector<uint32_t>& vertices, int frame_count,
+                                      const std::vector<float>& deltas, const CorrectiveEncodeOptions& options = {});
+
+}  // namespace oris
