@@ -50,3 +50,9 @@ file(GLOB ORIS_CLI_TEST_FILES CONFIGURE_DEPENDS cmake/*.cmake)
 foreach(f ${ORIS_CLI_TEST_FILES})
   include(${f})
 endforeach()
+
+# libFuzzer targets (clang; docs/fuzzing.md). The unit tests replay their corpus without them.
+option(ORIS_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+if(ORIS_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

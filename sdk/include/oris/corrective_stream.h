@@ -29,6 +29,8 @@
 //
 // Frame f's deltas: delta[j] = mean[j] + sum_k (coefficients[f][k] * column_scale[k]) * basis_k[j]
 // + residual, j over 3C floats (vertex i's x y z at 3i .. 3i+2), in float32 arithmetic.
+// Valid frames stay far inside float32: max_j |mean[j]| + sum_k |coefficients[f][k] * column_scale[k]| * 2^15
+// (int16 column) or 2^7 (int8) + max |q| * grid_step_m must be <= 1e30 m, so decoding never overflows.
 #pragma once
 
 #include <cstddef>
