@@ -6,8 +6,9 @@
 //   - portable: extra glTF morph targets any viewer plays without knowing an extension: one offset
 //     target at weight 1 and P basis targets whose weights stay in [0, 1] (the PCA coefficients remapped:
 //     target_k = (hi_k - lo_k) b_k, weight_k = (c_k - lo_k) / (hi_k - lo_k), the lo_k b_k folded into the
-//     offset), on the vertices whose corrective ever exceeds half the portable tolerance (elsewhere the
-//     targets are zero, so sparse in the file); P is the smallest rank whose max error over every
+//     offset), on the vertices whose corrective ever exceeds portable_vertex_threshold x the portable
+//     tolerance (elsewhere the targets are zero, so sparse in the file, and the error is the corrective
+//     itself, below the tolerance); P is the smallest rank whose max error over every
 //     frame and vertex is <= portable_tolerance_mm, up to max_portable_rank.
 // Both are measured against the input at encode time; the numbers go to the clip's extras and the
 // solve report. Uses Eigen (the shot's Gram matrix and its eigen-decomposition).
@@ -27,6 +28,7 @@ struct CorrectiveEncodeOptions {
   double int8_budget_mm = 0.01;         // a column is int8 when its rounding moves no component by more
   bool portable = true;                 // also build the portable morph targets
   double portable_tolerance_mm = 0.5;   // portable: max per-vertex Euclidean error, mm, > 0
+  double portable_vertex_threshold = 0.8;  // portable: fraction of portable_tolerance_mm, in (0, 1]
   int max_portable_rank = 128;
   int threads = 1;                      // worker threads for the encode (results identical for any count)
 };

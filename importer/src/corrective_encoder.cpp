@@ -1,0 +1,595 @@
+// encode_correctives (corrective_encoder.h): a shot's per-frame corrective deltas as the exact
+// "pca_residual" stream (sdk/include/oris/corrective_stream.h) and as portable morph targets.
+//
+// One PCA serves both: the centred frames x 3C matrix X (float32, metres), its frames x frames Gram
+// matrix X X^T (double eigen-decomposition), the right singular vectors V = X^T U / sigma (3C x R) and
+// the projections X V (frames x R). Every parallel loop runs over chunks whose bounds do not depend on
+// the thread count and each chunk writes only its own outputs, so the bytes are the same for any count.
+#include "oris/importer/corrective_encoder.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <utility>
+
+#include "oris/corrective_stream.h"
+
+namespace oris {
+namespace {
+
+using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+constexpr int kGramTileFrames = 128;       // Gram matrix tiles: 128 x 128 frames
+constexpr int kFrameChunk = 8;             // frames per chunk of per-frame work
+constexpr Eigen::Index kFloatChunk = 4096; // of the 3C dimension, per chunk of the basis product
+constexpr int kMaxBasisFrames = 1024;      // longer shots take their basis from evenly spaced frames
+constexpr double kEigenFloor = 1e-10;      // basis columns need eigenvalue > kEigenFloor x the largest
+constexpr int kRankStep = 8;               // ranks tried when options.rank < 0: 0, 8, 16, ...
+constexpr int32_t kMaxResidualCode = (1 << 24) - 1;  // |q| bound of the stream's residual entries
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+int chunk_count(Eigen::Index n, Eigen::Index chunk) { return int((n + chunk - 1) / chunk); }
+
+// Runs work(c) for every chunk c in [0, chunks) on up to `threads` threads; rethrows the first failure.
+void for_each_chunk(int chunks, int threads, const std::function<void(int)>& work) {
+  threads = std::max(1, std::min(threads, chunks));
+  if (threads == 1) {
+    for (int c = 0; c < chunks; ++c) work(c);
+    return;
+  }
+  std::atomic<int> next{0};
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
+  const auto run = [&] {
+    try {
+      for (int c = next++; c < chunks; c = next++) work(c);
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      next = chunks;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(run);
+  run();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("encode_correctives: " + what);
+}
+
+void check_arguments(const std::vector<uint32_t>& vertices, int frame_count, const std::vector<float>& deltas,
+                     const CorrectiveEncodeOptions& o) {
+  require(!vertices.empty() && vertices.size() <= CorrectiveStream::kMaxVertices,
+          "expected 1 .. 2^24 corrective vertices, got " + std::to_string(vertices.size()));
+  for (size_t i = 1; i < vertices.size(); ++i)
+    require(vertices[i] > vertices[i - 1], "vertices[" + std::to_string(i) + "]: expected strictly increasing indices");
+  require(frame_count >= 1 && uint32_t(frame_count) <= CorrectiveStream::kMaxFrames,
+          "frame_count: expected 1 .. 2^24, got " + std::to_string(frame_count));
+  const size_t expected = size_t(frame_count) * vertices.size() * 3;
+  require(deltas.size() == expected, "deltas: expected frame_count x C x 3 = " + std::to_string(expected) +
+                                         " floats, got " + std::to_string(deltas.size()));
+  for (size_t i = 0; i < deltas.size(); ++i)
+    require(std::isfinite(deltas[i]), "deltas[" + std::to_string(i) + "]: expected a finite value");
+  const int max_rank = int(CorrectiveStream::kMaxRank);
+  require(std::isfinite(o.tolerance_mm) && o.tolerance_mm > 0, "tolerance_mm: expected a finite value > 0");
+  require(std::isnormal(float(2e-3 * o.tolerance_mm / std::sqrt(3.0) * 0.999)),
+          "tolerance_mm: too small for a float32 grid step");
+  require(o.max_rank >= 0 && o.max_rank <= max_rank, "max_rank: expected 0 .. 1024");
+  require(o.rank >= -1 && o.rank <= max_rank, "rank: expected -1 (pick) or 0 .. 1024");
+  require(std::isfinite(o.int8_budget_mm) && o.int8_budget_mm >= 0, "int8_budget_mm: expected a finite value >= 0");
+  require(std::isfinite(o.portable_tolerance_mm) && o.portable_tolerance_mm > 0,
+          "portable_tolerance_mm: expected a finite value > 0");
+  require(o.max_portable_rank >= 0 && o.max_portable_rank <= max_rank, "max_portable_rank: expected 0 .. 1024");
+  require(o.portable_vertex_threshold > 0 && o.portable_vertex_threshold <= 1,
+          "portable_vertex_threshold: expected a fraction in (0, 1]");
+  require(o.threads >= 1 && o.threads <= 1024, "threads: expected 1 .. 1024");
+}
+
+// Per-vertex Euclidean errors (mm) -> max and p99 (the value at rank floor((n - 1) x 0.99)).
+void summarize(std::vector<float>& errors_mm, double& max_mm, double& p99_mm) {
+  if (errors_mm.empty()) return;
+  const auto p99 = errors_mm.begin() + std::ptrdiff_t(double(errors_mm.size() - 1) * 0.99);
+  std::nth_element(errors_mm.begin(), p99, errors_mm.end());
+  p99_mm = *p99;
+  max_mm = *std::max_element(p99, errors_mm.end());
+}
+
+float error_mm(const float* a, const float* b) {
+  const double dx = double(a[0]) - b[0], dy = double(a[1]) - b[1], dz = double(a[2]) - b[2];
+  return float(std::sqrt(dx * dx + dy * dy + dz * dz) * 1e3);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// The shot's PCA.
+
+struct ShotPca {
+  std::vector<float> mean;  // 3C, metres (as stored in the stream)
+  RowMatrixF centred;       // frames x 3C, metres: input - mean
+  Eigen::MatrixXf basis;    // 3C x R: right singular vectors, by decreasing singular value
+  Eigen::MatrixXf coefficients;  // frames x R: centred x basis
+};
+
+// Lower-triangular tiles of x x^T (x: n x 3C), each a float product of fixed size; double result.
+Eigen::MatrixXd gram_matrix(const RowMatrixF& x, int threads) {
+  const Eigen::Index n = x.rows();
+  const int tiles = chunk_count(n, kGramTileFrames);
+  std::vector<std::pair<int, int>> pairs;
+  for (int i = 0; i < tiles; ++i)
+    for (int j = 0; j <= i; ++j) pairs.emplace_back(i, j);
+  Eigen::MatrixXd gram(n, n);
+  for_each_chunk(int(pairs.size()), threads, [&](int p) {
+    const auto [i, j] = pairs[size_t(p)];
+    const Eigen::Index r0 = Eigen::Index(i) * kGramTileFrames, c0 = Eigen::Index(j) * kGramTileFrames;
+    const Eigen::Index rows = std::min<Eigen::Index>(kGramTileFrames, n - r0);
+    const Eigen::Index cols = std::min<Eigen::Index>(kGramTileFrames, n - c0);
+    const Eigen::MatrixXf tile = x.middleRows(r0, rows) * x.middleRows(c0, cols).transpose();
+    gram.block(r0, c0, rows, cols) = tile.cast<double>();
+    if (i != j) gram.block(c0, r0, cols, rows) = tile.transpose().cast<double>();
+  });
+  return gram;
+}
+
+// The mean, the centred frames and up to `wanted` basis columns (fewer when the shot has fewer frames
+// or fewer directions with a non-negligible singular value).
+ShotPca shot_pca(int frame_count, size_t floats, const std::vector<float>& deltas, int wanted, int threads) {
+  ShotPca pca;
+  const Eigen::Index n = Eigen::Index(floats);
+  Eigen::Map<const RowMatrixF> x(deltas.data(), frame_count, n);
+  std::vector<double> sum(floats, 0.0);
+  for (int f = 0; f < frame_count; ++f)
+    for (size_t j = 0; j < floats; ++j) sum[j] += double(x(f, Eigen::Index(j)));
+  pca.mean.resize(floats);
+  for (size_t j = 0; j < floats; ++j) pca.mean[j] = float(sum[j] / frame_count);
+  const Eigen::Map<const Eigen::RowVectorXf> mean(pca.mean.data(), n);
+  pca.centred = x.rowwise() - mean;
+
+  // Basis frames: all of them, or kMaxBasisFrames evenly spaced ones.
+  const int basis_frames = std::min(frame_count, kMaxBasisFrames);
+  RowMatrixF subsample;
+  if (basis_frames < frame_count) {
+    subsample.resize(basis_frames, n);
+    for (int i = 0; i < basis_frames; ++i)
+      subsample.row(i) = pca.centred.row(Eigen::Index(int64_t(i) * (frame_count - 1) / (basis_frames - 1)));
+  }
+  const RowMatrixF& xb = basis_frames < frame_count ? subsample : pca.centred;
+
+  int rank = std::min(wanted, basis_frames - 1);
+  Eigen::MatrixXf scaled_u(basis_frames, 0);  // left singular vectors / sigma
+  if (rank > 0) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(gram_matrix(xb, threads));  // ascending
+    const Eigen::VectorXd& lambda = eigen.eigenvalues();
+    const double largest = lambda(basis_frames - 1);
+    int kept = 0;
+    while (kept < rank && largest > 0 && lambda(basis_frames - 1 - kept) > kEigenFloor * largest) ++kept;
+    rank = kept;
+    scaled_u.resize(basis_frames, rank);
+    for (int k = 0; k < rank; ++k) {
+      const Eigen::Index col = basis_frames - 1 - k;
+      scaled_u.col(k) = (eigen.eigenvectors().col(col) / std::sqrt(lambda(col))).cast<float>();
+    }
+  }
+  rank = std::max(rank, 0);
+  pca.basis.resize(n, rank);
+  pca.coefficients.resize(frame_count, rank);
+  if (rank == 0) return pca;
+  for_each_chunk(chunk_count(n, kFloatChunk), threads, [&](int c) {
+    const Eigen::Index j0 = Eigen::Index(c) * kFloatChunk, m = std::min(kFloatChunk, n - j0);
+    pca.basis.middleRows(j0, m) = xb.middleCols(j0, m).transpose() * scaled_u;
+  });
+  for_each_chunk(chunk_count(frame_count, kFrameChunk), threads, [&](int c) {
+    const Eigen::Index f0 = Eigen::Index(c) * kFrameChunk, m = std::min<Eigen::Index>(kFrameChunk, frame_count - f0);
+    pca.coefficients.middleRows(f0, m) = pca.centred.middleRows(f0, m) * pca.basis;
+  });
+  return pca;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// The exact stream.
+
+// Every basis column quantized both ways (int16 and int8, a float scale each). A rank-r stream keeps
+// columns 0 .. int16_columns(r)-1 as int16 and the rest as int8.
+struct StoredBasis {
+  int columns = 0;                     // R: the most any candidate uses
+  std::vector<char> needs16;           // R: int8 would move a component by more than the budget
+  std::vector<float> scale16, scale8;  // R: metres per integer unit
+  std::vector<int16_t> basis16;        // R x 3C, column-major
+  std::vector<int8_t> basis8;          // R x 3C
+  Eigen::MatrixXf values16, values8;   // 3C x R: what the decoder multiplies by
+
+  // The first multiple of 4 past the last column (of the first r) that needs int16, at most r.
+  int int16_columns(int r) const {
+    int last = -1;
+    for (int k = 0; k < r; ++k)
+      if (needs16[size_t(k)]) last = k;
+    return std::min(r, (last + 4) / 4 * 4);
+  }
+};
+
+StoredBasis store_basis(const ShotPca& pca, int columns, double int8_budget_m) {
+  StoredBasis s;
+  s.columns = columns;
+  const Eigen::Index n = pca.basis.rows();
+  s.needs16.resize(size_t(columns));
+  s.scale16.resize(size_t(columns));
+  s.scale8.resize(size_t(columns));
+  s.basis16.resize(size_t(n) * size_t(columns));
+  s.basis8.resize(size_t(n) * size_t(columns));
+  s.values16.resize(n, columns);
+  s.values8.resize(n, columns);
+  for (int k = 0; k < columns; ++k) {
+    const float largest = std::max(pca.basis.col(k).cwiseAbs().maxCoeff(), 1e-30f);
+    const double max_coefficient = pca.coefficients.col(k).cwiseAbs().maxCoeff();
+    s.needs16[size_t(k)] = max_coefficient * (double(largest) / 127.0) * 0.5 > int8_budget_m;
+    const float scale16 = largest / 32767.0f, scale8 = largest / 127.0f;
+    s.scale16[size_t(k)] = scale16;
+    s.scale8[size_t(k)] = scale8;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const size_t at = size_t(k) * size_t(n) + size_t(j);
+      const long q16 = std::clamp(std::lround(pca.basis(j, k) / scale16), -32767L, 32767L);
+      const long q8 = std::clamp(std::lround(pca.basis(j, k) / scale8), -127L, 127L);
+      s.basis16[at] = int16_t(q16);
+      s.basis8[at] = int8_t(q8);
+      s.values16(j, k) = float(q16) * scale16;
+      s.values8(j, k) = float(q8) * scale8;
+    }
+  }
+  return s;
+}
+
+// One candidate stream: its rank, its coefficients and its residual.
+struct Candidate {
+  int rank = 0;
+  int int16_columns = 0;
+  std::vector<float> coefficients;  // frames x rank
+  std::vector<uint32_t> offsets;    // frames + 1
+  std::vector<uint8_t> residual;
+  size_t size = 0;                  // bytes of the whole stream
+};
+
+struct ExactInputs {
+  int frame_count = 0;
+  size_t floats = 0;  // 3C
+  const std::vector<float>* deltas = nullptr;
+  const ShotPca* pca = nullptr;
+  const StoredBasis* stored = nullptr;
+  Eigen::MatrixXd projections16, projections8;  // R x frames: values16^T centred^T, values8^T centred^T
+  float grid_step_m = 0;
+  int threads = 1;
+};
+
+// The candidate's stream; without its residual (for decode_frame_base) when with_residual is false.
+std::string build_stream(const ExactInputs& in, const Candidate& c, bool with_residual) {
+  const size_t floats = in.floats;
+  const StoredBasis& s = *in.stored;
+  const size_t r16 = size_t(c.int16_columns), r = size_t(c.rank);
+  std::vector<float> scale(r);
+  for (size_t k = 0; k < r; ++k) scale[k] = k < r16 ? s.scale16[k] : s.scale8[k];
+  const std::vector<int16_t> basis16(s.basis16.begin(), s.basis16.begin() + std::ptrdiff_t(r16 * floats));
+  const std::vector<int8_t> basis8(s.basis8.begin() + std::ptrdiff_t(r16 * floats),
+                                   s.basis8.begin() + std::ptrdiff_t(r * floats));
+  if (with_residual)
+    return build_corrective_stream(uint32_t(in.frame_count), uint32_t(floats / 3), uint32_t(c.int16_columns),
+                                   in.grid_step_m, in.pca->mean, scale, basis16, basis8, c.coefficients, c.offsets,
+                                   c.residual);
+  // Without residual: every frame's span is one varint 0 (no entries).
+  std::vector<uint32_t> offsets(size_t(in.frame_count) + 1);
+  for (size_t f = 0; f < offsets.size(); ++f) offsets[f] = uint32_t(f);
+  return build_corrective_stream(uint32_t(in.frame_count), uint32_t(floats / 3), uint32_t(c.int16_columns),
+                                 in.grid_step_m, in.pca->mean, scale, basis16, basis8, c.coefficients, offsets,
+                                 std::vector<uint8_t>(size_t(in.frame_count), 0));
+}
+
+CorrectiveStream parse_or_throw(const std::string& bytes) {
+  CorrectiveStream stream;
+  std::string error;
+  if (!stream.parse(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), &error))
+    throw std::runtime_error("encode_correctives: the built stream does not parse: " + error);
+  return stream;
+}
+
+// Coefficients (least squares against the stored basis) and each frame's residual rounded against
+// what the runtime decodes without it.
+Candidate make_candidate(const ExactInputs& in, int rank) {
+  Candidate c;
+  c.rank = rank;
+  c.int16_columns = in.stored->int16_columns(rank);
+  c.coefficients.resize(size_t(in.frame_count) * size_t(rank));
+  if (rank > 0) {
+    // Least squares against this rank's stored basis S: (S^T S) c = S^T (x - mean), in double.
+    const StoredBasis& s = *in.stored;
+    Eigen::MatrixXd stored(s.values16.rows(), rank);
+    Eigen::MatrixXd rhs(rank, in.frame_count);
+    for (int k = 0; k < rank; ++k) {
+      const bool wide = k < c.int16_columns;
+      stored.col(k) = (wide ? s.values16 : s.values8).col(k).cast<double>();
+      rhs.row(k) = (wide ? in.projections16 : in.projections8).row(k);
+    }
+    const Eigen::MatrixXd normal = stored.transpose() * stored;
+    const Eigen::MatrixXd solved = normal.ldlt().solve(rhs);
+    for (int f = 0; f < in.frame_count; ++f)
+      for (int k = 0; k < rank; ++k) {
+        const float value = float(solved(k, f));
+        if (!std::isfinite(value)) throw std::runtime_error("encode_correctives: non-finite PCA coefficient");
+        c.coefficients[size_t(f) * size_t(rank) + size_t(k)] = value;
+      }
+  }
+  const std::string base_bytes = build_stream(in, c, false);
+  const CorrectiveStream base_stream = parse_or_throw(base_bytes);
+
+  const int chunks = chunk_count(in.frame_count, kFrameChunk);
+  std::vector<std::vector<uint8_t>> chunk_bytes(static_cast<size_t>(chunks));
+  std::vector<uint32_t> frame_bytes(size_t(in.frame_count), 0);
+  const double step = double(in.grid_step_m);
+  for_each_chunk(chunks, in.threads, [&](int chunk) {
+    std::vector<float> base(in.floats);
+    std::vector<int32_t> q(in.floats);
+    std::vector<uint8_t>& bytes = chunk_bytes[size_t(chunk)];
+    const int f1 = std::min(in.frame_count, (chunk + 1) * kFrameChunk);
+    for (int f = chunk * kFrameChunk; f < f1; ++f) {
+      if (!base_stream.decode_frame_base(f, base.data()))
+        throw std::runtime_error("encode_correctives: decode_frame_base failed on frame " + std::to_string(f));
+      const float* target = in.deltas->data() + size_t(f) * in.floats;
+      for (size_t j = 0; j < in.floats; ++j) {
+        const double units = std::round((double(target[j]) - double(base[j])) / step);
+        if (!(std::abs(units) <= kMaxResidualCode))
+          throw std::invalid_argument("encode_correctives: tolerance_mm too small for these deltas (a residual needs " +
+                                      std::to_string(units) + " grid steps, at most 2^24 - 1 fit)");
+        q[j] = int32_t(units);
+      }
+      const size_t before = bytes.size();
+      append_frame_residual(q, bytes);
+      frame_bytes[size_t(f)] = uint32_t(bytes.size() - before);
+    }
+  });
+  size_t total = 0;
+  for (const auto& bytes : chunk_bytes) total += bytes.size();
+  if (total > std::numeric_limits<uint32_t>::max())
+    throw std::invalid_argument("encode_correctives: the residual exceeds 4 GiB (tolerance_mm too small)");
+  c.residual.reserve(total);
+  for (const auto& bytes : chunk_bytes) c.residual.insert(c.residual.end(), bytes.begin(), bytes.end());
+  c.offsets.assign(size_t(in.frame_count) + 1, 0);
+  for (int f = 0; f < in.frame_count; ++f) c.offsets[size_t(f) + 1] = c.offsets[size_t(f)] + frame_bytes[size_t(f)];
+  c.size = base_bytes.size() - size_t(in.frame_count) + c.residual.size();
+  return c;
+}
+
+void encode_exact(const std::vector<float>& deltas, int frame_count, size_t floats, const ShotPca& pca,
+                  const CorrectiveEncodeOptions& options, EncodedCorrectives& out) {
+  const int available = int(pca.basis.cols());
+  const int largest = std::min(options.rank >= 0 ? options.rank : options.max_rank, available);
+  const StoredBasis stored = store_basis(pca, largest, options.int8_budget_mm * 1e-3);
+
+  ExactInputs in;
+  in.frame_count = frame_count;
+  in.floats = floats;
+  in.deltas = &deltas;
+  in.pca = &pca;
+  in.stored = &stored;
+  in.grid_step_m = float(2e-3 * options.tolerance_mm / std::sqrt(3.0) * 0.999);
+  in.threads = options.threads;
+  Eigen::MatrixXf projections16(largest, frame_count), projections8(largest, frame_count);
+  for_each_chunk(chunk_count(frame_count, kFrameChunk), options.threads, [&](int c) {
+    const Eigen::Index f0 = Eigen::Index(c) * kFrameChunk, m = std::min<Eigen::Index>(kFrameChunk, frame_count - f0);
+    projections16.middleCols(f0, m) = (pca.centred.middleRows(f0, m) * stored.values16).transpose();
+    projections8.middleCols(f0, m) = (pca.centred.middleRows(f0, m) * stored.values8).transpose();
+  });
+  in.projections16 = projections16.cast<double>();
+  in.projections8 = projections8.cast<double>();
+
+  std::vector<int> ranks;
+  if (options.rank >= 0) {
+    ranks.push_back(largest);
+  } else {
+    for (int r = 0; r < largest; r += kRankStep) ranks.push_back(r);
+    ranks.push_back(largest);
+  }
+  Candidate best;
+  bool have_best = false;
+  size_t previous = 0;
+  int growing = 0;
+  for (size_t i = 0; i < ranks.size(); ++i) {
+    Candidate c = make_candidate(in, ranks[i]);
+    growing = (i > 0 && c.size > previous) ? growing + 1 : 0;
+    previous = c.size;
+    if (!have_best || c.size < best.size) {
+      best = std::move(c);
+      have_best = true;
+    }
+    if (growing >= 2) break;
+  }
+
+  out.stream = build_stream(in, best, true);
+  out.rank = best.rank;
+  out.int16_columns = best.int16_columns;
+  out.residual_bytes = best.residual.size();
+
+  // Measure: decode every frame as the runtime does.
+  const CorrectiveStream stream = parse_or_throw(out.stream);
+  const size_t count = floats / 3;
+  std::vector<float> errors(size_t(frame_count) * count);
+  for_each_chunk(chunk_count(frame_count, kFrameChunk), options.threads, [&](int chunk) {
+    std::vector<float> decoded(floats);
+    const int f1 = std::min(frame_count, (chunk + 1) * kFrameChunk);
+    for (int f = chunk * kFrameChunk; f < f1; ++f) {
+      if (!stream.decode_frame(f, decoded.data()))
+        throw std::runtime_error("encode_correctives: decode_frame failed on frame " + std::to_string(f));
+      const float* target = deltas.data() + size_t(f) * floats;
+      for (size_t i = 0; i < count; ++i) errors[size_t(f) * count + i] = error_mm(decoded.data() + 3 * i, target + 3 * i);
+    }
+  });
+  summarize(errors, out.max_error_mm, out.p99_error_mm);
+  if (out.max_error_mm > options.tolerance_mm)
+    throw std::runtime_error("encode_correctives: measured error " + std::to_string(out.max_error_mm) +
+                             " mm exceeds tolerance_mm " + std::to_string(options.tolerance_mm));
+}
+
+// ---------------------------------------------------------------------------------------------------
+// The portable targets.
+
+// A viewer's float32 evaluation of frame f on the K vertices: offset + sum_k weight_k target_k.
+void evaluate_portable(const PortableCorrectiveTargets& p, int frame, size_t targets, float* out) {
+  const size_t k_floats = p.deltas[0].size();
+  const float* w = p.weights.data() + size_t(frame) * targets;
+  for (size_t j = 0; j < k_floats; ++j) out[j] = w[0] * p.deltas[0][j];
+  for (size_t t = 1; t < targets; ++t) {
+    const float* d = p.deltas[t].data();
+    const float wt = w[t];
+    for (size_t j = 0; j < k_floats; ++j) out[j] += wt * d[j];
+  }
+}
+
+void encode_portable(const std::vector<uint32_t>& vertices, const std::vector<float>& deltas, int frame_count,
+                     const ShotPca& pca, const CorrectiveEncodeOptions& options, PortableCorrectiveTargets& out) {
+  const size_t count = vertices.size();
+  const size_t floats = count * 3;
+  const double tolerance_m = options.portable_tolerance_mm * 1e-3;
+
+  // K: the vertices whose delta ever exceeds portable_vertex_threshold x the tolerance; elsewhere the
+  // targets are zero and the error is |delta|.
+  std::vector<double> largest_norm(count, 0.0);
+  for (int f = 0; f < frame_count; ++f) {
+    const float* x = deltas.data() + size_t(f) * floats;
+    for (size_t i = 0; i < count; ++i) {
+      const double n2 = double(x[3 * i]) * x[3 * i] + double(x[3 * i + 1]) * x[3 * i + 1] + double(x[3 * i + 2]) * x[3 * i + 2];
+      largest_norm[i] = std::max(largest_norm[i], std::sqrt(n2));
+    }
+  }
+  std::vector<size_t> kept;  // indices into the C corrective vertices
+  double outside_max_m = 0;
+  for (size_t i = 0; i < count; ++i) {
+    if (largest_norm[i] > tolerance_m * options.portable_vertex_threshold) {
+      kept.push_back(i);
+    } else {
+      outside_max_m = std::max(outside_max_m, largest_norm[i]);
+    }
+  }
+  const size_t k_floats = kept.size() * 3;
+  out.vertices.clear();
+  for (size_t i : kept) out.vertices.push_back(vertices[i]);
+
+  // Incremental over rank P: remaining[f] = x_f - sum_{k<P} weight_fk target_k on K (float32, K x 3),
+  // so the viewer's error is offset - remaining; the offset (mean + sum_k lo_k b_k) in double.
+  const int max_rank = std::min<int>(options.max_portable_rank, int(pca.basis.cols()));
+  std::vector<double> offset(k_floats);
+  std::vector<float> remaining(size_t(frame_count) * k_floats);
+  for (size_t a = 0; a < kept.size(); ++a)
+    for (size_t c = 0; c < 3; ++c) {
+      offset[3 * a + c] = pca.mean[3 * kept[a] + c];
+      for (int f = 0; f < frame_count; ++f)
+        remaining[size_t(f) * k_floats + 3 * a + c] = deltas[size_t(f) * floats + 3 * kept[a] + c];
+    }
+  std::vector<float> target(k_floats), weights(static_cast<size_t>(frame_count));
+  const int chunks = chunk_count(frame_count, kFrameChunk);
+  std::vector<float> chunk_max(static_cast<size_t>(chunks));
+
+  // With `add`, takes weights x target off every frame; returns the max error over frames and K (m).
+  const auto step = [&](bool add) {
+    std::vector<float> offset_f(k_floats);
+    for (size_t j = 0; j < k_floats; ++j) offset_f[j] = float(offset[j]);
+    for_each_chunk(chunks, options.threads, [&](int chunk) {
+      float worst = 0;
+      const int f1 = std::min(frame_count, (chunk + 1) * kFrameChunk);
+      for (int f = chunk * kFrameChunk; f < f1; ++f) {
+        float* r = remaining.data() + size_t(f) * k_floats;
+        if (add) {
+          const float w = weights[size_t(f)];
+          for (size_t j = 0; j < k_floats; ++j) r[j] -= w * target[j];
+        }
+        for (size_t j = 0; j < k_floats; j += 3) {
+          const float d0 = offset_f[j] - r[j], d1 = offset_f[j + 1] - r[j + 1], d2 = offset_f[j + 2] - r[j + 2];
+          worst = std::max(worst, d0 * d0 + d1 * d1 + d2 * d2);
+        }
+      }
+      chunk_max[size_t(chunk)] = worst;
+    });
+    return std::sqrt(double(*std::max_element(chunk_max.begin(), chunk_max.end())));
+  };
+
+  int rank = 0;
+  double error_m = std::max(outside_max_m, kept.empty() ? 0.0 : step(false));
+  std::vector<std::vector<float>> targets;
+  std::vector<std::vector<float>> target_weights;  // per target: frame_count
+  while (error_m > tolerance_m && rank < max_rank) {
+    const auto column = pca.coefficients.col(rank);
+    const double lo = column.minCoeff(), range = double(column.maxCoeff()) - lo;
+    for (size_t a = 0; a < kept.size(); ++a)
+      for (size_t c = 0; c < 3; ++c) {
+        const double b = pca.basis(Eigen::Index(3 * kept[a] + c), rank);
+        target[3 * a + c] = float(range * b);
+        offset[3 * a + c] += lo * b;
+      }
+    for (int f = 0; f < frame_count; ++f) {
+      const double w = range > 0 ? (double(column(f)) - lo) / range : 0.0;
+      weights[size_t(f)] = std::clamp(float(w), 0.0f, 1.0f);
+    }
+    targets.push_back(target);
+    target_weights.push_back(weights);
+    ++rank;
+    error_m = std::max(outside_max_m, step(true));
+  }
+
+  // The stored targets and weights.
+  const size_t columns = size_t(rank) + 1;
+  out.deltas.assign(columns, std::vector<float>());
+  out.deltas[0].resize(k_floats);
+  for (size_t j = 0; j < k_floats; ++j) out.deltas[0][j] = float(offset[j]);
+  for (int k = 0; k < rank; ++k) out.deltas[size_t(k) + 1] = std::move(targets[size_t(k)]);
+  out.weights.assign(size_t(frame_count) * columns, 0.0f);
+  for (int f = 0; f < frame_count; ++f) {
+    out.weights[size_t(f) * columns] = 1.0f;
+    for (int k = 0; k < rank; ++k) out.weights[size_t(f) * columns + size_t(k) + 1] = target_weights[size_t(k)][size_t(f)];
+  }
+
+  // Measure exactly as stored, over every frame and all C vertices.
+  std::vector<char> in_k(count, 0);
+  for (size_t i : kept) in_k[i] = 1;
+  std::vector<float> errors(size_t(frame_count) * count);
+  for_each_chunk(chunks, options.threads, [&](int chunk) {
+    std::vector<float> value(k_floats);
+    const float zero[3] = {0, 0, 0};
+    const int f1 = std::min(frame_count, (chunk + 1) * kFrameChunk);
+    for (int f = chunk * kFrameChunk; f < f1; ++f) {
+      evaluate_portable(out, f, columns, value.data());
+      const float* x = deltas.data() + size_t(f) * floats;
+      float* e = errors.data() + size_t(f) * count;
+      size_t a = 0;
+      for (size_t i = 0; i < count; ++i) e[i] = error_mm(in_k[i] ? value.data() + 3 * a++ : zero, x + 3 * i);
+    }
+  });
+  summarize(errors, out.max_error_mm, out.p99_error_mm);
+}
+
+}  // namespace
+
+EncodedCorrectives encode_correctives(const std::vector<uint32_t>& vertices, int frame_count,
+                                      const std::vector<float>& deltas, const CorrectiveEncodeOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  check_arguments(vertices, frame_count, deltas, options);
+  const size_t floats = vertices.size() * 3;
+  const int exact_rank = options.rank >= 0 ? options.rank : options.max_rank;
+  const int wanted = std::max(exact_rank, options.portable ? options.max_portable_rank : 0);
+  const ShotPca pca = shot_pca(frame_count, floats, deltas, wanted, options.threads);
+
+  EncodedCorrectives out;
+  encode_exact(deltas, frame_count, floats, pca, options, out);
+  if (options.portable) encode_portable(vertices, deltas, frame_count, pca, options, out.portable);
+  out.encode_seconds = seconds_since(start);
+  return out;
+}
+
+}  // namespace oris
