@@ -1,15 +1,20 @@
 // `oris merge CHUNK.glb... --out SHOT.glb`: joins performance clips solved as chunks of one shot
 // (`oris solve --frames A-B`) into one clip. The chunks must hold the same mesh, fps, time origin and
-// corrective vertex set and, sorted by start frame, follow each other without gap or overlap.
+// corrective vertex set and, sorted by start frame, follow each other without gap or overlap. Their
+// exact correctives (raw or pca_residual) are decoded and joined, then stored as
+// --corrective-codec says, with the portable targets rebuilt for the whole shot (clip_corrective_encoding.h).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "arg_parser.h"
+#include "clip_corrective_encoding.h"
 #include "clip_file.h"
 #include "commands.h"
 #include "oris/gltf/clip.h"
@@ -65,10 +70,41 @@ void check_same_setup(const Chunk& a, const Chunk& b) {
 int run_merge(int argc, char** argv) {
   ArgParser args("oris merge",
                  "Joins performance clips solved as chunks of one shot (oris solve --frames A-B) into one clip: same "
-                 "mesh, fps and corrective vertices; consecutive frames without gap or overlap, in any order.");
+                 "mesh, fps and corrective vertices; consecutive frames without gap or overlap, in any order. Each "
+                 "chunk's exact correctives are decoded and joined, then stored as --corrective-codec says, and the "
+                 "portable corrective targets are rebuilt for the whole shot (the chunks' own are dropped). Raw "
+                 "chunks join exactly; re-encoding adds the tolerances: a pca_residual chunk's decoded error (up to "
+                 "its tolerance) plus --corrective-tolerance-mm, so farm chunks are best written with "
+                 "`oris solve --corrective-codec raw` and compressed once here.");
   args.positional_list("CHUNK.glb", "the chunk clips", 1);
   args.option("out", "SHOT.glb", "the merged clip to write", true);
+  args.option("corrective-codec", "pca_residual|raw",
+              "how the merged clip stores its exact correctives: the compressed stream within "
+              "--corrective-tolerance-mm, or raw float32 deltas (chunks' deltas joined as decoded)",
+              false, "pca_residual");
+  args.option("corrective-tolerance-mm", "T", "pca_residual: the max per-vertex error of every frame's corrective "
+                                              "against the joined chunks, mm",
+              false, "0.1");
+  args.option("portable-tolerance-mm", "T", "the max per-vertex error of the portable corrective morph targets "
+                                            "against the joined chunks, mm",
+              false, "0.5");
+  args.flag("no-portable", "no portable corrective morph targets (viewers then play the blendshapes only)");
+  args.option("threads", "N", "encode threads (the result does not depend on it)", false,
+              std::to_string(std::max(1u, std::min(8u, std::thread::hardware_concurrency()))));
   if (!args.parse(argc, argv)) return 0;
+
+  ClipCorrectiveOptions codec;
+  codec.codec = args.get("corrective-codec");
+  if (codec.codec != "pca_residual" && codec.codec != "raw")
+    throw UsageError("oris merge: --corrective-codec must be pca_residual or raw, got \"" + codec.codec + "\"");
+  codec.encode.tolerance_mm = args.get_double("corrective-tolerance-mm");
+  if (codec.encode.tolerance_mm <= 0.0) throw UsageError("oris merge: --corrective-tolerance-mm must be > 0");
+  codec.encode.portable_tolerance_mm = args.get_double("portable-tolerance-mm");
+  if (codec.encode.portable_tolerance_mm <= 0.0) throw UsageError("oris merge: --portable-tolerance-mm must be > 0");
+  codec.encode.portable = !args.has("no-portable");
+  const long threads = args.get_int("threads");
+  if (threads < 1 || threads > 256) throw UsageError("oris merge: --threads must be in 1..256");
+  codec.encode.threads = static_cast<int>(threads);
 
   std::vector<Chunk> chunks;
   for (const std::string& file : args.list("CHUNK.glb")) chunks.push_back({file, read_clip_file(file)});
@@ -85,26 +121,54 @@ int run_merge(int argc, char** argv) {
                            (next.clip.start_frame > expected ? "a gap" : "an overlap"));
   }
 
-  gltf::Clip merged = std::move(chunks[0].clip);
-  size_t frames = 0, weights = 0, deltas = 0;
+  size_t frames = 0, weights = 0;
   for (const Chunk& c : chunks) {
     frames += static_cast<size_t>(c.clip.frame_count);
     weights += c.clip.weights.size();
-    if (c.clip.correctives) deltas += c.clip.correctives->deltas.size();
-  }
-  merged.weights.reserve(weights);
-  if (merged.correctives) merged.correctives->deltas.reserve(deltas);
-  for (size_t i = 1; i < chunks.size(); ++i) {
-    const gltf::Clip& c = chunks[i].clip;
-    merged.weights.insert(merged.weights.end(), c.weights.begin(), c.weights.end());
-    if (merged.correctives)
-      merged.correctives->deltas.insert(merged.correctives->deltas.end(), c.correctives->deltas.begin(),
-                                        c.correctives->deltas.end());
   }
   if (frames > static_cast<size_t>(std::numeric_limits<int>::max()))
     throw InputError(chunks.back().file, "extras.oris_clip.frame_count", "fewer than 2^31 frames in all");
+
+  // The exact correctives of every chunk, decoded (raw: copied) and joined: frames x #C x 3, metres.
+  std::vector<float> deltas;
+  if (chunks[0].clip.correctives) {
+    deltas.reserve(frames * chunks[0].clip.correctives->vertices.size() * 3);
+    for (const Chunk& c : chunks) {
+      try {
+        const gltf::ClipCorrectiveDecoder decoder(c.clip);
+        for (int i = 0; i < c.clip.frame_count; ++i) {
+          const std::vector<float> frame = decoder.decode(i);
+          deltas.insert(deltas.end(), frame.begin(), frame.end());
+        }
+      } catch (const gltf::GltfError& e) {  // read_clip checked the stream already: not expected
+        throw InputError(c.file, "ORIS_corrective_deltas", e.expected());
+      }
+    }
+  }
+
+  gltf::Clip merged = std::move(chunks[0].clip);
+  merged.weights.reserve(weights);
+  for (size_t i = 1; i < chunks.size(); ++i)
+    merged.weights.insert(merged.weights.end(), chunks[i].clip.weights.begin(), chunks[i].clip.weights.end());
   merged.frame_count = static_cast<int>(frames);
+  merged.portable.reset();
   nlohmann::json provenance = nlohmann::json::parse(merged.provenance_json);
+  if (merged.correctives) {
+    gltf::ClipCorrectives& c = *merged.correctives;
+    c.codec = "raw";
+    c.deltas = std::move(deltas);
+    std::string().swap(c.stream);
+    c.tolerance_mm = c.max_error_mm = 0;
+    try {
+      encode_clip_correctives(merged, codec);
+    } catch (const std::invalid_argument& e) {  // sizes and values were checked when reading: not expected
+      throw InputError(args.get("out"), "ORIS_corrective_deltas",
+                       std::string("correctives that encode (") + e.what() + ")");
+    }
+    if (!provenance.contains("options") || !provenance["options"].is_object())
+      provenance["options"] = nlohmann::json::object();
+    provenance["options"]["corrective_codec"] = corrective_options_json(codec);
+  }
   nlohmann::json merged_from = nlohmann::json::array();
   for (const Chunk& c : chunks) merged_from.push_back(fs::path(c.file).filename().string());
   provenance["merged_from"] = std::move(merged_from);
@@ -114,9 +178,14 @@ int run_merge(int argc, char** argv) {
   std::error_code ec;
   if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path(), ec);
   write_clip_file(merged, out);
+  std::string correctives;
+  if (merged.correctives)
+    correctives = ", correctives " + merged.correctives->codec +
+                  (merged.portable ? " + " + std::to_string(merged.portable->target_deltas.size()) + " portable targets"
+                                   : std::string());
   std::printf("%s: %zu chunks, frames %s, %d frames, %zu targets%s, %zu bytes\n", out.c_str(), chunks.size(),
-              frames_text(merged).c_str(), merged.frame_count, merged.mesh.target_count(),
-              merged.correctives ? ", correctives" : "", static_cast<size_t>(fs::file_size(out)));
+              frames_text(merged).c_str(), merged.frame_count, merged.mesh.target_count(), correctives.c_str(),
+              static_cast<size_t>(fs::file_size(out)));
   return 0;
 }
 

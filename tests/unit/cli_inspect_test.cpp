@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "oris/corrective_stream.h"
 #include "oris/gltf/clip.h"
 #include "run_oris.h"
 
@@ -88,6 +90,105 @@ TEST(CliInspect, ABrokenClipExitsOneNamingIt) {
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.err.find("none.glb"), std::string::npos) << missing.err;
   EXPECT_EQ(run_oris({"inspect"}).exit_code, 2);
+}
+
+// test_clip with pca_residual correctives and 2 portable targets. The stream (built by hand, rank 1,
+// int16): mean 0, column scale 1e-4 m, basis (10, 0, 0, 0, 20, 0), coefficient f in frame f, so vertex
+// 1 moves 2 mm x f along y; plus one residual entry in frame 3 (vertex 1, q = (0, 0, 2), step 1e-4 m).
+// The largest displacement is frame 4's vertex 1: 8 mm.
+oris::gltf::Clip compressed_clip() {
+  oris::gltf::Clip c = test_clip(false);
+  c.correctives.emplace();
+  c.correctives->vertices = {1, 2};
+  c.correctives->codec = "pca_residual";
+  std::vector<uint8_t> residual;
+  std::vector<uint32_t> offsets = {0};
+  for (int f = 0; f < 5; ++f) {
+    if (f == 3)
+      residual.insert(residual.end(), {1, 1, uint8_t((0 + 2) * 25 + (0 + 2) * 5 + (2 + 2))});
+    else
+      residual.push_back(0);
+    offsets.push_back(uint32_t(residual.size()));
+  }
+  c.correctives->stream = oris::build_corrective_stream(5, 2, 1, 1e-4f, std::vector<float>(6, 0.0f), {1e-4f},
+                                                        {10, 0, 0, 0, 20, 0}, {}, {0, 1, 2, 3, 4}, offsets, residual);
+  c.correctives->tolerance_mm = 0.1;
+  c.correctives->max_error_mm = 0.04;
+  c.portable.emplace();
+  c.portable->target_deltas.assign(2, std::vector<float>(12, 0.0f));
+  c.portable->target_deltas[0][1 * 3 + 1] = 0.001f;  // vertex 1 only: sparse
+  c.portable->target_deltas[1][2 * 3 + 0] = 0.002f;  // vertex 2 only
+  for (int f = 0; f < 5; ++f) c.portable->weights.insert(c.portable->weights.end(), {1.0f, 0.2f * float(f)});
+  c.portable->max_error_mm = 0.4;
+  return c;
+}
+
+// The bytes of the bufferViews behind the POSITION accessors of morph targets first.. of mesh 0, read
+// from the file's own JSON.
+double target_view_bytes(const fs::path& file, size_t first) {
+  const std::string glb = oris::test::slurp(file);
+  uint32_t json_length;
+  std::memcpy(&json_length, glb.data() + 12, 4);
+  const auto doc = nlohmann::json::parse(glb.substr(20, json_length));
+  const auto& targets = doc["meshes"][0]["primitives"][0]["targets"];
+  double bytes = 0;
+  for (size_t t = first; t < targets.size(); ++t) {
+    const auto& a = doc["accessors"][targets[t]["POSITION"].get<size_t>()];
+    if (a.contains("bufferView"))
+      bytes += doc["bufferViews"][a["bufferView"].get<size_t>()]["byteLength"].get<double>();
+    if (a.contains("sparse"))
+      for (const char* part : {"indices", "values"})
+        bytes += doc["bufferViews"][a["sparse"][part]["bufferView"].get<size_t>()]["byteLength"].get<double>();
+  }
+  return bytes;
+}
+
+TEST(CliInspect, JsonReportsTheCompressedStreamAndPortableTargets) {
+  const fs::path file = fresh_temp_dir("inspect_pca") / "pca.glb";
+  const oris::gltf::Clip clip = compressed_clip();
+  std::ofstream(file, std::ios::binary) << oris::gltf::encode_clip_glb(clip);
+  const auto run = run_oris({"inspect", file.string(), "--json"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["targets"], (std::vector<std::string>{"jawOpen", "mouthSmile_L"}));  // the rig's shapes only
+  const auto& c = j["correctives"];
+  EXPECT_EQ(c["codec"], "pca_residual");
+  EXPECT_EQ(c["vertices"], 2);
+  const double stream_bytes = static_cast<double>(clip.correctives->stream.size());
+  EXPECT_EQ(c["stream_bytes"].get<double>(), stream_bytes);
+  EXPECT_EQ(c["raw_float32_bytes"].get<double>(), 5.0 * 2 * 12);
+  EXPECT_DOUBLE_EQ(c["ratio_to_raw"].get<double>(), stream_bytes / 120.0);
+  EXPECT_EQ(c["rank"], 1);
+  EXPECT_EQ(c["int16_columns"], 1);
+  EXPECT_EQ(c["residual_bytes"].get<double>(), 4 + 3.0);  // four empty frames, one with one entry
+  EXPECT_EQ(c["tolerance_mm"].get<double>(), 0.1);
+  EXPECT_EQ(c["max_error_mm"].get<double>(), 0.04);
+  EXPECT_NEAR(c["largest_displacement_mm"].get<double>(), 8.0, 1e-4);
+  const auto& p = j["portable_correctives"];
+  EXPECT_EQ(p["targets"], 2);
+  EXPECT_EQ(p["vertices"], 2);
+  EXPECT_EQ(p["bytes"].get<double>(), target_view_bytes(file, 2));
+  EXPECT_EQ(p["max_error_mm"].get<double>(), 0.4);
+  EXPECT_EQ(j["file_bytes"].get<double>(), static_cast<double>(fs::file_size(file)));
+
+  const auto text = run_oris({"inspect", file.string()});
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("codec pca_residual, 2 vertices"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("rank 1 (1 int16 columns)"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("tolerance 0.100 mm, measured max error 0.040 mm"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("portable correctives: 2 morph targets"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("max error 0.400 mm"), std::string::npos) << text.out;
+}
+
+TEST(CliInspect, RawClipsSayTheyHaveNoPortableTargets) {
+  const fs::path file = write_clip("raw.glb", true);
+  const auto run = run_oris({"inspect", file.string(), "--json"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto j = nlohmann::json::parse(run.out);
+  EXPECT_TRUE(j["portable_correctives"].is_null());
+  EXPECT_EQ(j["correctives"]["raw_float32_bytes"].get<double>(), 5.0 * 2 * 12);
+  EXPECT_EQ(j["correctives"]["ratio_to_raw"].get<double>(), 1.0);
+  EXPECT_TRUE(j["correctives"]["rank"].is_null());
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
-// oris_gltf performance clips: a small clip written with encode_clip_glb reads back exactly, its times
-// and layout are what clip.h says, inconsistent clips are refused, and corrupt or hostile bytes give a
-// GltfError naming the field, never a crash.
+// oris_gltf performance clips: a small clip written with encode_clip_glb reads back exactly (raw or
+// pca_residual correctives, with or without portable targets), its times and layout are what clip.h
+// says, inconsistent clips are refused, and corrupt or hostile bytes give a GltfError naming the field,
+// never a crash.
 #include "oris/gltf/clip.h"
 
 #include <gtest/gtest.h>
@@ -15,12 +16,15 @@
 #include <vector>
 
 #include "byte_corruption.h"
+#include "oris/corrective_stream.h"
 
 namespace {
 
 using nlohmann::json;
 using oris::gltf::Clip;
+using oris::gltf::ClipCorrectiveDecoder;
 using oris::gltf::ClipCorrectives;
+using oris::gltf::ClipPortableCorrectives;
 using oris::gltf::encode_clip_glb;
 using oris::gltf::GltfError;
 using oris::gltf::read_clip_from_memory;
@@ -330,6 +334,312 @@ TEST(ClipFormat, SurvivesTruncatedAndCorruptedFiles) {
     bad[in_json(rng)] = "0123456789\"{}[],:-e"[rng() % 19];
     try {
       read(bad);
+    } catch (const GltfError&) {
+    }
+  }
+}
+
+
+// ---------------------------------------------------------------------------------------------------
+// pca_residual correctives and portable targets.
+
+// A hand-made stream for small_clip's correctives (3 vertices, `frames` frames), rank 1 (int16): mean
+// m[j] = 1e-4 (j + 1), column scale 2e-5 m, basis b[j] = 100 (j + 1) (-1)^j, coefficient f - 2 in
+// frame f, grid step 1e-4 m, and one residual entry: frame 2, vertex 1, q = (1, 0, -1).
+constexpr float kScale = 2e-5f, kStep = 1e-4f;
+float stream_mean(size_t j) { return 1e-4f * float(j + 1); }
+int16_t stream_basis(size_t j) { return int16_t(100 * int(j + 1) * (j % 2 ? -1 : 1)); }
+std::string hand_stream(uint32_t frames, uint32_t vertices = 3) {
+  std::vector<float> mean;
+  std::vector<int16_t> basis;
+  for (size_t j = 0; j < vertices * 3; ++j) {
+    mean.push_back(stream_mean(j));
+    basis.push_back(stream_basis(j));
+  }
+  std::vector<float> coefficients;
+  for (uint32_t f = 0; f < frames; ++f) coefficients.push_back(float(f) - 2.0f);
+  std::vector<uint8_t> residual;
+  std::vector<uint32_t> offsets = {0};
+  for (uint32_t f = 0; f < frames; ++f) {
+    if (f == 2)
+      residual.insert(residual.end(), {1, 1, uint8_t((1 + 2) * 25 + (0 + 2) * 5 + (-1 + 2))});  // n, gap, code
+    else
+      residual.push_back(0);  // no entry
+    offsets.push_back(uint32_t(residual.size()));
+  }
+  return oris::build_corrective_stream(frames, vertices, 1, kStep, mean, {kScale}, basis, {}, coefficients, offsets,
+                                       residual);
+}
+
+// What the hand stream decodes to: frame f, component j (vertex j / 3); float32 decoding is within a
+// few float ulps of it (1e-8 m at these 3 cm deltas, far below the 1e-4 m residual step).
+double hand_delta(int f, size_t j) {
+  double d = double(stream_mean(j)) + double(float(f) - 2.0f) * double(kScale) * double(stream_basis(j));
+  if (f == 2 && j == 3) d += kStep;
+  if (f == 2 && j == 5) d -= kStep;
+  return d;
+}
+
+// small_clip with pca_residual correctives and 1 + 2 portable targets on vertices 1, 4 and 7 (zero
+// elsewhere): the offset at weight 1, basis targets at weights f / 4 and 1 - f / 4.
+Clip pca_clip(bool with_portable = true) {
+  Clip c = small_clip(false);
+  ClipCorrectives k;
+  k.vertices = {1, 4, 7};
+  k.codec = "pca_residual";
+  k.stream = hand_stream(5);
+  k.tolerance_mm = 0.1;
+  k.max_error_mm = 0.07;
+  c.correctives = k;
+  if (with_portable) {
+    ClipPortableCorrectives p;
+    p.target_deltas.assign(3, std::vector<float>(27, 0.0f));
+    for (size_t t = 0; t < 3; ++t)
+      for (uint32_t v : {1u, 4u, 7u})
+        for (size_t a = 0; a < 3; ++a)
+          p.target_deltas[t][v * 3 + a] = 1e-4f * float((t + 1) * (a + 1)) - 1e-4f * float(v);
+    for (int f = 0; f < 5; ++f) p.weights.insert(p.weights.end(), {1.0f, 0.25f * f, 1.0f - 0.25f * f});
+    p.max_error_mm = 0.3;
+    c.portable = p;
+  }
+  return c;
+}
+
+TEST(ClipFormat, RoundTripsPcaResidualAndPortableTargets) {
+  const Clip clip = pca_clip();
+  const Clip back = read(encode_clip_glb(clip));
+  expect_same_mesh(back, clip);  // the rig's two shapes only: the portable targets are split off
+  EXPECT_EQ(back.weights, clip.weights);
+  ASSERT_TRUE(back.correctives.has_value());
+  EXPECT_EQ(back.correctives->codec, "pca_residual");
+  EXPECT_EQ(back.correctives->vertices, (std::vector<uint32_t>{1, 4, 7}));
+  EXPECT_EQ(back.correctives->stream, clip.correctives->stream);
+  EXPECT_TRUE(back.correctives->deltas.empty());
+  EXPECT_EQ(back.correctives->tolerance_mm, 0.1);
+  EXPECT_EQ(back.correctives->max_error_mm, 0.07);
+  ASSERT_TRUE(back.portable.has_value());
+  EXPECT_EQ(back.portable->target_deltas, clip.portable->target_deltas);
+  EXPECT_EQ(back.portable->weights, clip.portable->weights);
+  EXPECT_EQ(back.portable->max_error_mm, 0.3);
+  // Three targets, each sparse on 3 of 9 vertices: 3 x (2-byte index + 12-byte value) = 42 bytes, in
+  // two views of 6 and 36 bytes (4-byte alignment pads between views, not inside them).
+  EXPECT_EQ(back.portable->file_bytes, 3u * (6 + 36));
+
+  const ClipCorrectiveDecoder decoder(back);
+  EXPECT_EQ(decoder.frame_count(), 5);
+  EXPECT_EQ(decoder.vertex_count(), 3u);
+  for (int f = 0; f < 5; ++f) {
+    const std::vector<float> d = decoder.decode(f);
+    ASSERT_EQ(d.size(), 9u);
+    for (size_t j = 0; j < 9; ++j) EXPECT_NEAR(d[j], hand_delta(f, j), 1e-8) << "frame " << f << " component " << j;
+  }
+  for (int f = 0; f < 5; ++f) {
+    const std::vector<float> p = oris::gltf::evaluate_portable_correctives(*back.portable, f);
+    ASSERT_EQ(p.size(), 27u);
+    for (size_t j = 0; j < 27; ++j) {
+      const double want = clip.portable->target_deltas[0][j] + 0.25 * f * clip.portable->target_deltas[1][j] +
+                          (1.0 - 0.25 * f) * clip.portable->target_deltas[2][j];
+      EXPECT_NEAR(p[j], want, 1e-9) << "frame " << f << " component " << j;
+    }
+  }
+  EXPECT_THROW(decoder.decode(5), GltfError);
+  EXPECT_THROW(oris::gltf::evaluate_portable_correctives(*back.portable, 5), GltfError);
+}
+
+TEST(ClipFormat, RawDecoderCopiesTheDeltasAndPortableWorksWithRaw) {
+  Clip clip = small_clip(true);
+  clip.portable = pca_clip().portable;
+  const Clip back = read(encode_clip_glb(clip));
+  EXPECT_EQ(back.correctives->codec, "raw");
+  EXPECT_EQ(back.correctives->deltas, clip.correctives->deltas);
+  EXPECT_EQ(back.portable->weights, clip.portable->weights);
+  const ClipCorrectiveDecoder decoder(back);
+  for (int f = 0; f < 5; ++f)
+    EXPECT_EQ(decoder.decode(f), std::vector<float>(clip.correctives->deltas.begin() + f * 9,
+                                                   clip.correctives->deltas.begin() + (f + 1) * 9));
+  EXPECT_THROW(ClipCorrectiveDecoder{small_clip(false)}, GltfError);  // no correctives
+}
+
+TEST(ClipFormat, WritesThePortableAndStreamLayoutOfClipH) {
+  const GlbParts parts = split(encode_clip_glb(pca_clip()));
+  const json& doc = parts.doc;
+  const json& mesh = doc["meshes"][0];
+  EXPECT_EQ(mesh["extras"]["targetNames"],
+            json::array({"jawOpen", "blink", "oris_corrective_offset", "oris_corrective_000", "oris_corrective_001"}));
+  const json& targets = mesh["primitives"][0]["targets"];
+  ASSERT_EQ(targets.size(), 5u);
+  EXPECT_EQ(mesh["weights"].size(), 5u);
+  for (size_t t = 2; t < 5; ++t) {  // sparse on zeros: no bufferView, 3 moved vertices
+    const json& a = doc["accessors"][targets[t]["POSITION"].get<size_t>()];
+    EXPECT_FALSE(a.contains("bufferView")) << t;
+    EXPECT_EQ(a["sparse"]["count"], 3) << t;
+  }
+  const json& sampler = doc["animations"][0]["samplers"][0];
+  const std::vector<float> weights = accessor_floats(parts, sampler["output"], 1);
+  ASSERT_EQ(weights.size(), 5u * 5u);  // per frame: 2 shapes, then offset and 2 basis weights
+  EXPECT_EQ(weights[3 * 5 + 1], 1.0f - 0.25f * 3);  // frame 3, blink
+  EXPECT_EQ(weights[3 * 5 + 2], 1.0f);              // the offset
+  EXPECT_EQ(weights[3 * 5 + 3], 0.75f);
+  EXPECT_EQ(weights[3 * 5 + 4], 0.25f);
+  const json& pc = doc["extras"]["oris_clip"]["portable_correctives"];
+  EXPECT_EQ(pc["first_target"], 2);
+  EXPECT_EQ(pc["targets"], 3);
+  EXPECT_EQ(pc["max_error_mm"], 0.3);
+
+  const json& ext = doc["nodes"][0]["extensions"]["ORIS_corrective_deltas"];
+  EXPECT_EQ(ext["codec"], "pca_residual");
+  EXPECT_FALSE(ext.contains("deltas"));
+  EXPECT_EQ(ext["tolerance_mm"], 0.1);
+  EXPECT_EQ(ext["max_error_mm"], 0.07);
+  const json& view = doc["bufferViews"][ext["stream"].get<size_t>()];
+  EXPECT_EQ(view["byteOffset"].get<size_t>() % 4, 0u);
+  EXPECT_FALSE(view.contains("byteStride"));
+  const std::string stream = hand_stream(5);
+  EXPECT_EQ(parts.bin.substr(view["byteOffset"].get<size_t>(), view["byteLength"].get<size_t>()), stream);
+  EXPECT_EQ(doc["extensionsUsed"], json::array({"ORIS_corrective_deltas"}));
+  EXPECT_FALSE(doc.contains("extensionsRequired"));
+}
+
+TEST(ClipFormat, EncoderRefusesInconsistentStreamsAndPortableTargets) {
+  auto field_of = [](Clip c) { return encode_error(c).field(); };
+  Clip c = pca_clip();
+  c.correctives->stream = hand_stream(6);
+  EXPECT_EQ(field_of(c), "correctives.stream");
+  c = pca_clip();
+  c.correctives->stream = hand_stream(5, 2);
+  EXPECT_EQ(field_of(c), "correctives.stream");
+  c = pca_clip();
+  c.correctives->stream[0] = 'X';  // magic
+  EXPECT_EQ(field_of(c), "correctives.stream");
+  c = pca_clip();
+  c.correctives->codec = "zstd";
+  EXPECT_EQ(field_of(c), "correctives.codec");
+  c = pca_clip();
+  c.correctives->tolerance_mm = 0;
+  EXPECT_EQ(field_of(c), "correctives.tolerance_mm");
+  c = pca_clip();
+  c.correctives->deltas.assign(45, 0.0f);
+  EXPECT_EQ(field_of(c), "correctives.deltas");
+  c = pca_clip();
+  c.portable->weights[3] = 0.5f;  // frame 1's offset weight
+  EXPECT_EQ(field_of(c), "portable.weights[3]");
+  c = pca_clip();
+  c.portable->weights[4] = 1.5f;
+  EXPECT_EQ(field_of(c), "portable.weights[4]");
+  c = pca_clip();
+  c.portable->weights.pop_back();
+  EXPECT_EQ(field_of(c), "portable.weights");
+  c = pca_clip();
+  c.portable->target_deltas[1].pop_back();
+  EXPECT_EQ(field_of(c), "portable.target_deltas[1]");
+  c = pca_clip();
+  c.portable->target_deltas.clear();
+  EXPECT_EQ(field_of(c), "portable.target_deltas");
+  EXPECT_NO_THROW(encode_clip_glb(pca_clip(false)));
+}
+
+// A JSON or BIN edit of a valid pca_residual clip with portable targets, then the error.
+GltfError error_after(const std::function<void(GlbParts&)>& edit) {
+  GlbParts parts = split(encode_clip_glb(pca_clip()));
+  edit(parts);
+  return error_of(join(parts));
+}
+
+// Appends `bytes` to the BIN chunk as a new bufferView (4-byte aligned) and returns its index.
+size_t add_view(GlbParts& parts, const std::string& bytes) {
+  while (parts.bin.size() % 4) parts.bin.push_back('\0');
+  parts.doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", parts.bin.size()}, {"byteLength", bytes.size()}});
+  parts.bin += bytes;
+  while (parts.bin.size() % 4) parts.bin.push_back('\0');
+  parts.doc["buffers"][0]["byteLength"] = parts.bin.size();
+  return parts.doc["bufferViews"].size() - 1;
+}
+
+TEST(ClipFormat, ReaderRefusesAStreamThatDisagreesWithTheClip) {
+  const std::string field = "nodes[0].extensions.ORIS_corrective_deltas.stream";
+  auto point_stream_at = [](const std::string& stream) {
+    return [stream](GlbParts& p) {
+      p.doc["nodes"][0]["extensions"]["ORIS_corrective_deltas"]["stream"] = add_view(p, stream);
+    };
+  };
+  GltfError e = error_after(point_stream_at(hand_stream(6)));
+  EXPECT_EQ(e.field(), field);
+  EXPECT_NE(e.expected().find("frame_count 5"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("clip.glb"), std::string::npos) << e.what();
+  e = error_after(point_stream_at(hand_stream(5, 2)));
+  EXPECT_EQ(e.field(), field);
+  EXPECT_NE(e.expected().find("vertex_count 3"), std::string::npos) << e.what();
+  // A stream that does not parse: the stream's own message follows the field.
+  std::string bad = hand_stream(5);
+  bad[4] = 7;  // version
+  oris::CorrectiveStream probe;
+  std::string own;
+  ASSERT_FALSE(probe.parse(reinterpret_cast<const uint8_t*>(bad.data()), bad.size(), &own));
+  e = error_after(point_stream_at(bad));
+  EXPECT_EQ(e.field(), field);
+  EXPECT_NE(e.expected().find(own), std::string::npos) << e.what();
+  EXPECT_EQ(error_after(point_stream_at(hand_stream(5).substr(0, 40))).field(), field);
+  EXPECT_EQ(error_after([](GlbParts& p) { p.doc["nodes"][0]["extensions"]["ORIS_corrective_deltas"]["stream"] = 99; })
+                .field(),
+            "nodes[0].extensions.ORIS_corrective_deltas.stream");
+  EXPECT_EQ(error_after([](GlbParts& p) {
+              p.doc["nodes"][0]["extensions"]["ORIS_corrective_deltas"].erase("tolerance_mm");
+            }).field(),
+            "nodes[0].extensions.ORIS_corrective_deltas.tolerance_mm");
+}
+
+TEST(ClipFormat, ReaderRefusesPortableExtrasInconsistentWithTheTargets) {
+  const std::string pc = "extras.oris_clip.portable_correctives";
+  EXPECT_EQ(error_after([](GlbParts& p) { p.doc["extras"]["oris_clip"]["portable_correctives"]["targets"] = 2; })
+                .field(),
+            pc);
+  EXPECT_EQ(error_after([](GlbParts& p) { p.doc["extras"]["oris_clip"]["portable_correctives"]["first_target"] = 0; })
+                .field(),
+            pc);
+  EXPECT_EQ(error_after([](GlbParts& p) {
+              json& x = p.doc["extras"]["oris_clip"]["portable_correctives"];
+              x["first_target"] = 1;  // 1 + 4 targets: the count agrees but "blink" is no portable target
+              x["targets"] = 4;
+            }).field(),
+            "meshes[0].extras.targetNames[1]");
+  EXPECT_EQ(error_after([](GlbParts& p) { p.doc["meshes"][0]["extras"]["targetNames"][4] = "oris_corrective_007"; })
+                .field(),
+            "meshes[0].extras.targetNames[4]");
+  EXPECT_EQ(error_after([](GlbParts& p) { p.doc["extras"]["oris_clip"]["portable_correctives"].erase("max_error_mm"); })
+                .field(),
+            pc + ".max_error_mm");
+  EXPECT_EQ(error_after([](GlbParts& p) { p.doc["extras"]["oris_clip"]["portable_correctives"] = 3; }).field(), pc);
+  // Weights in the BIN chunk: frame 1's offset weight 0.5, then frame 2's first basis weight 2.
+  for (const auto& [index, value] : std::vector<std::pair<size_t, float>>{{5 + 2, 0.5f}, {10 + 3, 2.0f}}) {
+    const GltfError e = error_after([index = index, value = value](GlbParts& p) {
+      const json& a = p.doc["accessors"][p.doc["animations"][0]["samplers"][0]["output"].get<size_t>()];
+      const size_t at = p.doc["bufferViews"][a["bufferView"].get<size_t>()]["byteOffset"].get<size_t>();
+      std::memcpy(p.bin.data() + at + index * 4, &value, 4);
+    });
+    EXPECT_EQ(e.field(), "animations[0].samplers[0].output") << e.what();
+  }
+}
+
+// Every truncation and 500 random byte edits of a pca_residual clip with portable targets: GltfError
+// only (or a clip that still reads), never another exception or a crash.
+TEST(ClipFormat, SurvivesTruncatedAndCorruptedPcaResidualClips) {
+  const std::string glb = encode_clip_glb(pca_clip());
+  for (size_t n = 0; n < glb.size(); ++n) EXPECT_THROW(read(glb.substr(0, n)), GltfError) << n << " bytes";
+  EXPECT_GT(oris::test::count_rejected_random_edits<GltfError>(glb, 500, 12, [](const std::string& b) { read(b); }), 0);
+  // Edits confined to the stream's bytes: each is refused, or the clip reads and decodes every frame.
+  const GlbParts parts = split(glb);
+  const json& view = parts.doc["bufferViews"][parts.doc["nodes"][0]["extensions"]["ORIS_corrective_deltas"]["stream"]
+                                                  .get<size_t>()];
+  const size_t begin = glb.size() - parts.bin.size() + view["byteOffset"].get<size_t>();
+  const size_t length = view["byteLength"].get<size_t>();
+  std::mt19937 rng(13);
+  for (int trial = 0; trial < 500; ++trial) {
+    std::string bad = glb;
+    bad[begin + rng() % length] = static_cast<char>(rng() & 0xFF);
+    try {
+      const Clip c = read(bad);
+      const ClipCorrectiveDecoder decoder(c);
+      for (int f = 0; f < c.frame_count; ++f) decoder.decode(f);
     } catch (const GltfError&) {
     }
   }

@@ -1,13 +1,19 @@
 // read_clip: a performance clip (layout in clip.h) read through the checked glTF document of
-// gltf_document.h: extras.oris_clip, the node and its mesh, the "performance" weights animation and the
-// ORIS_corrective_deltas extension, every reference, count and byte range checked before use.
+// gltf_document.h: extras.oris_clip, the node and its mesh, the "performance" weights animation, the
+// portable corrective targets (split off the rig's) and the ORIS_corrective_deltas extension (raw
+// deltas or a pca_residual stream, fully validated), every reference, count and byte range checked
+// before use.
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <set>
 
+#include "clip_layout.h"
 #include "gltf_document.h"
+#include "oris/corrective_stream.h"
 #include "oris/gltf/clip.h"
 
 namespace oris::gltf {
@@ -16,7 +22,6 @@ namespace {
 
 using namespace internal;
 
-constexpr const char* kCorrectiveExtension = "ORIS_corrective_deltas";
 constexpr size_t kUnbounded = std::numeric_limits<size_t>::max() / 64;  // dense_only: the file's bytes bound it
 
 const AccessorUse kTimesUse{1, {kFloat}, "animation times need FLOAT", kUnbounded, true};
@@ -137,7 +142,8 @@ std::vector<float> read_floats(Document& doc, size_t index, const std::string& f
   return out;
 }
 
-void read_weights(Document& doc, size_t animation, size_t node, Clip& clip) {
+// The weights of every morph target of the mesh (frame_count x #targets). Returns the output field.
+std::string read_weights(Document& doc, size_t animation, size_t node, Clip& clip) {
   const std::string apath = "animations[" + std::to_string(animation) + "]";
   const json& a = doc.array("animations")[animation];
   const std::optional<size_t> channel = weights_channel(doc, animation, node);
@@ -169,6 +175,96 @@ void read_weights(Document& doc, size_t animation, size_t node, Clip& clip) {
   const size_t targets = clip.mesh.target_count();
   clip.weights = read_floats(doc, doc.reference(sampler, "output", spath, "accessors"), spath + ".output", kWeightsUse,
                              frames * targets, "frame_count x #morph targets");
+  return spath + ".output";
+}
+
+// A non-negative finite number member (mm), required.
+double millimetres_member(const Document& doc, const json& object, const char* key, const std::string& path,
+                          bool positive) {
+  const json* v = Document::member(object, key);
+  if (!v || !v->is_number() || !std::isfinite(v->get<double>()) || v->get<double>() < 0 ||
+      (positive && v->get<double>() == 0))
+    doc.fail(path + "." + key, std::string(positive ? "a positive" : "a non-negative") +
+                                   " number of millimetres, found " + (v ? v->dump() : std::string("nothing")));
+  return v->get<double>();
+}
+
+// The bytes the bufferViews of accessor `index` take (dense view, sparse indices and values), each
+// view counted once. The accessor was decoded already, so its references are valid.
+size_t accessor_view_bytes(Document& doc, size_t index, std::set<size_t>& counted) {
+  const json& a = doc.array("accessors").at(index);
+  std::vector<size_t> views;
+  if (Document::member(a, "bufferView")) views.push_back(doc.unsigned_member(a, "bufferView", ""));
+  if (const json* sparse = Document::member(a, "sparse"))
+    for (const char* part : {"indices", "values"})
+      if (const json* p = Document::member(*sparse, part)) views.push_back(doc.unsigned_member(*p, "bufferView", ""));
+  size_t bytes = 0;
+  for (size_t view : views)
+    if (counted.insert(view).second) bytes += doc.unsigned_member(doc.array("bufferViews").at(view), "byteLength", "");
+  return bytes;
+}
+
+// Moves the portable corrective targets (extras.oris_clip.portable_correctives) off the mesh and the
+// weights into clip.portable, after checking they are what clip.h says.
+void split_portable(Document& doc, size_t mesh_index, const std::string& weights_field, Clip& clip) {
+  const std::string path = "extras.oris_clip.portable_correctives";
+  const json* info = Document::member(*Document::member(doc.root(), "extras"), "oris_clip");
+  const json* pc = Document::member(*info, "portable_correctives");
+  if (!pc) return;
+  if (!pc->is_object()) doc.fail(path, "an object {first_target, targets, max_error_mm}");
+  const size_t total = clip.mesh.target_count();
+  const size_t first = doc.unsigned_member(*pc, "first_target", path);
+  const size_t count = doc.unsigned_member(*pc, "targets", path);
+  if (first < 1 || count < 1 || first >= total || count != total - first)
+    doc.fail(path, "first_target >= 1 and targets >= 1 with first_target + targets = the mesh's " +
+                       std::to_string(total) + " morph targets, found " + std::to_string(first) + " + " +
+                       std::to_string(count));
+  ClipPortableCorrectives portable;
+  portable.max_error_mm = millimetres_member(doc, *pc, "max_error_mm", path, false);
+  const std::string mpath = "meshes[" + std::to_string(mesh_index) + "]";
+  for (size_t k = 0; k < count; ++k) {
+    const std::string& name = clip.mesh.target_names[first + k];
+    if (name != portable_target_name(k))
+      doc.fail(mpath + ".extras.targetNames[" + std::to_string(first + k) + "]",
+               "\"" + portable_target_name(k) + "\" (portable corrective target " + std::to_string(k) + " of " + path +
+                   "), found \"" + name + "\"");
+  }
+  const size_t frames = static_cast<size_t>(clip.frame_count);
+  std::vector<float> shape_weights;
+  shape_weights.reserve(frames * first);
+  portable.weights.reserve(frames * count);
+  for (size_t f = 0; f < frames; ++f) {
+    const auto row = clip.weights.begin() + long(f * total);
+    shape_weights.insert(shape_weights.end(), row, row + long(first));
+    for (size_t k = 0; k < count; ++k) {
+      const float w = row[long(first + k)];
+      if (k == 0 ? w != 1.0f : !(w >= -kPortableWeightSlack && w <= 1.0f + kPortableWeightSlack))
+        doc.fail(weights_field, std::string(k == 0 ? "weight 1 for the portable offset target"
+                                                   : "weights in [0, 1] for "
+                                                     "portable corrective targets") +
+                                    " (frame " + std::to_string(f) + ", target " + std::to_string(first + k) +
+                                    "), found " + std::to_string(w));
+      portable.weights.push_back(w);
+    }
+  }
+  clip.weights = std::move(shape_weights);
+
+  // Stored bytes of the portable targets' accessors, for `oris inspect`.
+  std::set<size_t> counted;
+  const json& mesh = doc.array("meshes").at(mesh_index);
+  if (const json* primitives = Document::member(mesh, "primitives"); primitives && primitives->is_array())
+    for (const json& primitive : *primitives)
+      if (const json* targets = Document::member(primitive, "targets"); targets && targets->is_array())
+        for (size_t k = first; k < targets->size(); ++k)
+          if (Document::member((*targets)[k], "POSITION"))
+            portable.file_bytes +=
+                accessor_view_bytes(doc, doc.unsigned_member((*targets)[k], "POSITION", ""), counted);
+
+  portable.target_deltas.assign(std::make_move_iterator(clip.mesh.target_deltas.begin() + long(first)),
+                                std::make_move_iterator(clip.mesh.target_deltas.end()));
+  clip.mesh.target_deltas.resize(first);
+  clip.mesh.target_names.resize(first);
+  clip.portable = std::move(portable);
 }
 
 void read_correctives(Document& doc, size_t node, Clip& clip) {
@@ -182,8 +278,9 @@ void read_correctives(Document& doc, size_t node, Clip& clip) {
   if (!version || !version->is_number_integer() || version->get<int64_t>() != 1)
     doc.fail(epath + ".version", "1, found " + (version ? version->dump() : std::string("nothing")));
   const json* codec = Document::member(*ext, "codec");
-  if (!codec || *codec != "raw")
-    doc.fail(epath + ".codec", "\"raw\" (the codec this reader knows), found " + (codec ? codec->dump() : "nothing"));
+  if (!codec || (*codec != kRawCodec && *codec != kPcaResidualCodec))
+    doc.fail(epath + ".codec", "\"raw\" or \"pca_residual\" (the codecs this reader knows), found " +
+                                   (codec ? codec->dump() : "nothing"));
 
   ClipCorrectives correctives;
   const std::string vfield = epath + ".vertices";
@@ -205,9 +302,29 @@ void read_correctives(Document& doc, size_t node, Clip& clip) {
         correctives.vertices[i] = index;
       },
       [&](size_t n) { correctives.vertices.resize(n); });
-  correctives.deltas = read_floats(doc, doc.reference(*ext, "deltas", epath, "accessors"), epath + ".deltas",
-                                   kDeltasUse, static_cast<size_t>(clip.frame_count) * count,
-                                   "frame_count x #corrective vertices");
+  correctives.codec = codec->get<std::string>();
+  if (correctives.codec == kRawCodec) {
+    correctives.deltas = read_floats(doc, doc.reference(*ext, "deltas", epath, "accessors"), epath + ".deltas",
+                                     kDeltasUse, static_cast<size_t>(clip.frame_count) * count,
+                                     "frame_count x #corrective vertices");
+  } else {  // pca_residual: the stream's bufferView, parsed (every section and residual entry checked)
+    const std::string sfield = epath + ".stream";
+    size_t stride = 0;
+    const Bytes bytes = doc.buffer_view(doc.reference(*ext, "stream", epath, "bufferViews"), &stride);
+    if (stride != 0) doc.fail(sfield, "a bufferView without byteStride (the stream is plain bytes)");
+    oris::CorrectiveStream stream;
+    std::string error;
+    if (!stream.parse(bytes.data, bytes.size, &error)) doc.fail(sfield, "a valid corrective stream: " + error);
+    if (stream.frame_count() != clip.frame_count)
+      doc.fail(sfield, "frame_count " + std::to_string(clip.frame_count) + " (extras.oris_clip.frame_count), found " +
+                           std::to_string(stream.frame_count()));
+    if (size_t(stream.vertex_count()) != count)
+      doc.fail(sfield, "vertex_count " + std::to_string(count) + " (the count of " + vfield + "), found " +
+                           std::to_string(stream.vertex_count()));
+    correctives.stream.assign(reinterpret_cast<const char*>(bytes.data), bytes.size);
+    correctives.tolerance_mm = millimetres_member(doc, *ext, "tolerance_mm", epath, true);
+    correctives.max_error_mm = millimetres_member(doc, *ext, "max_error_mm", epath, false);
+  }
   clip.correctives = std::move(correctives);
 }
 
@@ -221,9 +338,11 @@ Clip read_document(Document& doc, const std::string& node_name) {
   if (!n.is_object()) doc.fail(npath, "an object");
   const json* name = Document::member(n, "name");
   clip.node_name = name && name->is_string() ? name->get<std::string>() : "";
-  clip.mesh = read_mesh_at(doc, doc.reference(n, "mesh", npath, "meshes"));
+  const size_t mesh_index = doc.reference(n, "mesh", npath, "meshes");
+  clip.mesh = read_mesh_at(doc, mesh_index);
   if (clip.mesh.target_count() == 0) doc.fail(npath + ".mesh", "a mesh with morph targets (the clip's weights)");
-  read_weights(doc, animation, node, clip);
+  const std::string weights_field = read_weights(doc, animation, node, clip);
+  split_portable(doc, mesh_index, weights_field, clip);
   read_correctives(doc, node, clip);
   return clip;
 }

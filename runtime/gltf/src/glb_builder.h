@@ -44,10 +44,19 @@ inline std::pair<json, json> bounds(const std::vector<float>& xyz) {
   return {json::array({lo[0], lo[1], lo[2]}), json::array({hi[0], hi[1], hi[2]})};
 }
 
-// Checks `mesh` (GltfError, file "glb", field "positions", "target_deltas[3]", ...), then appends its
-// bufferViews and accessors (POSITION, NORMAL, indices, morph targets) and returns the glTF mesh
-// object, whose accessor indices refer to `accessors`.
-json append_rig_mesh(const GltfMesh& mesh, const GlbWriteOptions& options, BinaryBuilder& builder, json& accessors);
+// A morph target written after the mesh's own (the clip's portable correctives): its name and #V x 3
+// POSITION deltas, both owned by the caller.
+struct ExtraTarget {
+  const std::string* name;
+  const std::vector<float>* deltas;
+};
+
+// Checks `mesh` (GltfError, file "glb", field "positions", "target_deltas[3]", ...; an extra target:
+// "extra_targets[k]"), then appends its bufferViews and accessors (POSITION, NORMAL, indices, morph
+// targets: the mesh's, then `extra_targets`, each dense or sparse whichever is smaller) and returns the
+// glTF mesh object, whose accessor indices refer to `accessors`.
+json append_rig_mesh(const GltfMesh& mesh, const GlbWriteOptions& options, BinaryBuilder& builder, json& accessors,
+                     const std::vector<ExtraTarget>& extra_targets = {});
 
 // `document` (with buffers[0] set to the padded BIN length here) and `bin` as GLB bytes. `error_file`
 // names the output in the 4 GiB limit's error.

@@ -48,8 +48,15 @@ json vec3_accessor(size_t count) { return {{"componentType", kFloat}, {"count", 
 }  // namespace
 
 json internal::append_rig_mesh(const GltfMesh& mesh, const GlbWriteOptions& options, BinaryBuilder& builder,
-                               json& accessors) {
+                               json& accessors, const std::vector<ExtraTarget>& extra_targets) {
   validate(mesh);
+  for (size_t k = 0; k < extra_targets.size(); ++k) {
+    const std::vector<float>& deltas = *extra_targets[k].deltas;
+    if (deltas.size() != mesh.positions.size())
+      fail("extra_targets[" + std::to_string(k) + "]", std::to_string(mesh.positions.size()) + " values (#V * 3)");
+    for (float d : deltas)
+      if (!std::isfinite(d)) fail("extra_targets[" + std::to_string(k) + "]", "finite values");
+  }
   const size_t vertex_count = mesh.vertex_count();
   const size_t first_accessor = accessors.size();
 
@@ -81,8 +88,12 @@ json internal::append_rig_mesh(const GltfMesh& mesh, const GlbWriteOptions& opti
   // Morph targets: dense, or sparse on zeros (no bufferView) when that is smaller.
   json targets = json::array();
   const bool short_sparse_indices = vertex_count <= 65536;
-  for (size_t t = 0; t < mesh.target_count(); ++t) {
-    const std::vector<float>& deltas = mesh.target_deltas[t];
+  const size_t target_count = mesh.target_count() + extra_targets.size();
+  std::vector<std::string> target_names = mesh.target_names;
+  for (const ExtraTarget& extra : extra_targets) target_names.push_back(*extra.name);
+  for (size_t t = 0; t < target_count; ++t) {
+    const std::vector<float>& deltas =
+        t < mesh.target_count() ? mesh.target_deltas[t] : *extra_targets[t - mesh.target_count()].deltas;
     std::vector<uint32_t> moved;  // vertices with a non-zero delta
     for (size_t v = 0; v < vertex_count; ++v)
       if (deltas[v * 3] != 0.0f || deltas[v * 3 + 1] != 0.0f || deltas[v * 3 + 2] != 0.0f)
@@ -122,13 +133,13 @@ json internal::append_rig_mesh(const GltfMesh& mesh, const GlbWriteOptions& opti
     targets.push_back({{"POSITION", accessors.size()}});
     accessors.push_back(std::move(accessor));
   }
-  json extras = {{"targetNames", mesh.target_names}};
+  json extras = {{"targetNames", target_names}};
   if (mesh.unit_m) extras["oris_unit_m"] = *mesh.unit_m;
   json gltf_mesh = {{"primitives", json::array()}, {"extras", extras}};
   if (!mesh.name.empty()) gltf_mesh["name"] = mesh.name;
   if (!targets.empty()) {
     primitive["targets"] = targets;
-    gltf_mesh["weights"] = std::vector<float>(mesh.target_count(), 0.0f);
+    gltf_mesh["weights"] = std::vector<float>(target_count, 0.0f);
   }
   gltf_mesh["primitives"].push_back(primitive);
   return gltf_mesh;

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "oris/corrective_stream.h"
 #include "oris/gltf/gltf_mesh.h"
 
 namespace oris::gltf {
@@ -46,6 +47,7 @@ struct ClipPortableCorrectives {
   std::vector<std::vector<float>> target_deltas;  // 1 + P of #V x 3 floats, metres; [0] the offset
   std::vector<float> weights;                     // frame_count x (1 + P), frame-major, in [0, 1]; [., 0] = 1
   double max_error_mm = 0;                        // measured at encode time against the solve
+  size_t file_bytes = 0;  // read_clip: the bytes its targets' bufferViews take in the file (else unused)
 };
 
 struct Clip {
@@ -80,5 +82,31 @@ std::string encode_clip_glb(const Clip& clip);
 Clip read_clip(const std::string& path, const std::string& node_name = "");
 Clip read_clip_from_memory(const std::string& bytes, const std::string& path_for_errors,
                            const std::string& node_name = "");
+
+// Sample i's exact corrective deltas (#C x 3 floats, metres) whatever the codec: "raw" copies them,
+// "pca_residual" decodes the stream (parsed once, here). Keeps a reference to `clip.correctives`: the
+// clip must outlive the decoder. Throws GltfError (file "clip", field "correctives...") when the clip
+// has no correctives or they disagree with it (an unknown codec, sizes, a stream that does not parse).
+class ClipCorrectiveDecoder {
+ public:
+  explicit ClipCorrectiveDecoder(const Clip& clip);
+  int frame_count() const { return frame_count_; }
+  size_t vertex_count() const { return correctives_->vertices.size(); }  // #C
+  // Writes sample `sample`'s #C x 3 deltas to out[0 .. 3 #C); sample in [0, frame_count).
+  void decode(int sample, float* out) const;
+  std::vector<float> decode(int sample) const;
+  // The parsed stream (rank, residual bytes, ...) for "pca_residual"; nullptr for "raw".
+  const oris::CorrectiveStream* stream() const { return stream_.empty() ? nullptr : &stream_; }
+
+ private:
+  const ClipCorrectives* correctives_;
+  int frame_count_;
+  oris::CorrectiveStream stream_;  // pca_residual only
+};
+
+// Sample i's portable corrective (#V x 3 floats, metres): sum over the 1 + P portable targets of
+// weight[i][k] x target_k, accumulated in float in target order (what a glTF viewer computes).
+// Throws GltfError (file "clip", field "portable...") when sample is out of range or sizes disagree.
+std::vector<float> evaluate_portable_correctives(const ClipPortableCorrectives& portable, int sample);
 
 }  // namespace oris::gltf
