@@ -80,7 +80,7 @@ int run_demo(int argc, char** argv) {
   std::printf("  %-34s its synthetic capture: markers, bundles, traced curves\n", "capture/capture.json");
   std::printf("  %-34s the ground truth (meshes in metres, weights)\n", "capture/truth.pc2, truth_weights.csv");
   std::printf("  %-34s the helmet cameras used\n", "capture/cameras.json");
-  std::printf("  %-34s the solved performance clip (glTF 2.0: weights animation, raw correctives)\n", "performance.glb");
+  std::printf("  %-34s the solved performance clip (glTF 2.0: weights animation, compressed correctives)\n", "performance.glb");
   std::printf("  %-34s every solved frame's mesh (metres)\n", "solved.pc2");
   std::printf("  %-34s per-frame residuals, contour choices, ms per stage\n", "solve-report.json");
   std::printf("  %-34s vertex error per region in mm, and its plot per frame\n", "metrics.json, error-per-frame.png");

@@ -12,11 +12,6 @@ int run_retarget(int argc, char** argv) {
                    "oris retarget --clip ACTOR.glb --creature CREATURE.glb --out OUT.glb [--lip-threshold D]",
                    "issue 7 (retargeting)");
 }
-int run_bake(int argc, char** argv) {
-  return not_built(argc, argv, "oris bake",
-                   "oris bake CLIP.glb --node actor|creature --pc2 OUT.pc2 [--no-correctives] [--overrides O.json]",
-                   "issue 6 (the runtime library)");
-}
 int run_render(int argc, char** argv) {
   return not_built(argc, argv, "oris render",
                    "oris render CLIP.glb --frame N --out IMG.png [--node ...] [--camera ...] [--size WxH]",

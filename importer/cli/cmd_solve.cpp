@@ -1,18 +1,23 @@
 // `oris solve --rig R.rig.json --capture C.json --out OUT.glb [--pc2 OUT.pc2] [--weights-csv W.csv]
 // [--frames A-B] [--no-contours] [--fixed-contours] [--no-correctives] [--exclude-shapes A,B,...]
-// [--report REPORT.json] [--threads N]` and more (--help): the two-step solve of a shot (solve_shot.h),
-// written as the performance clip, and optionally every frame's mesh, the weights and a report.
+// [--report REPORT.json] [--threads N] [--corrective-codec pca_residual|raw] [--corrective-tolerance-mm T]
+// [--portable-tolerance-mm T] [--no-portable] [--corrective-rank N]` and more (--help): the two-step solve
+// of a shot (solve_shot.h), written as the performance clip with its correctives compressed
+// (clip_corrective_encoding.h), and optionally every frame's uncompressed mesh, the weights and a report.
 #include <chrono>
 #include <cstdio>
 #include <regex>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "arg_parser.h"
+#include "clip_corrective_encoding.h"
 #include "clip_file.h"
 #include "commands.h"
 #include "oris/gltf/clip.h"
+#include "oris/corrective_stream.h"
 #include "oris/importer/atomic_file.h"
 #include "oris/importer/capture_io.h"
 #include "oris/importer/input_error.h"
@@ -64,7 +69,7 @@ int run_solve(int argc, char** argv) {
   args.option("rig", "R.rig.json", "the rig description (its glb beside it)", true);
   args.option("capture", "C.json", "the capture (oris.capture)", true);
   args.option("out", "OUT.glb", "the performance clip to write", true);
-  args.option("pc2", "OUT.pc2", "also write every solved frame's mesh (metres)");
+  args.option("pc2", "OUT.pc2", "also write every solved frame's mesh (metres, the uncompressed solve)");
   args.option("weights-csv", "W.csv", "also write the solved weights");
   args.option("report", "REPORT.json", "also write per-frame residuals, contour choices, iterations and ms per stage");
   args.option("frames", "A-B", "solve only capture frames A..B (inclusive): a chunk for `oris merge`");
@@ -74,6 +79,19 @@ int run_solve(int argc, char** argv) {
   args.flag("no-contours", "markers and bundles only (no lip or lid curves)");
   args.flag("fixed-contours", "keep the first solved frame's contour candidates (the paper's figure 6 comparison)");
   args.flag("no-correctives", "step 1 only: blendshape weights, no out-of-subspace corrective");
+  args.option("corrective-codec", "pca_residual|raw",
+              "how the clip stores the exact correctives: a PCA basis plus a residual bounded by "
+              "--corrective-tolerance-mm, or raw float32 deltas",
+              false, "pca_residual");
+  args.option("corrective-tolerance-mm", "T", "pca_residual: the max per-vertex error of every frame's corrective, mm",
+              false, "0.1");
+  args.option("corrective-rank", "N|auto", "pca_residual: the basis rank (auto: the smallest stream of ranks 0, 8, "
+                                           "... 48)",
+              false, "auto");
+  args.option("portable-tolerance-mm", "T", "the max per-vertex error of the portable corrective morph targets "
+                                            "(what a viewer without the oris extension shows), mm",
+              false, "0.5");
+  args.flag("no-portable", "no portable corrective morph targets (viewers then play the blendshapes only)");
   args.option("exclude-shapes", "A,B,...", "solve with the rig minus these shapes");
   args.option("holdout-markers", "K|A,B,...", "withhold K markers (spread over the rig) or these markers from the "
                                               "solve and report how they reproject");
@@ -127,6 +145,24 @@ int run_solve(int argc, char** argv) {
   if (options.correctives && options.corrective.laplacian <= 0.0)
     throw UsageError("oris solve: --laplacian-weight must be > 0 (it makes the corrective unique)");
   if (args.has("exclude-shapes")) options.exclude_shapes = split_names(args.get("exclude-shapes"));
+  ClipCorrectiveOptions codec;
+  codec.codec = args.get("corrective-codec");
+  if (codec.codec != "pca_residual" && codec.codec != "raw")
+    throw UsageError("oris solve: --corrective-codec must be pca_residual or raw, got \"" + codec.codec + "\"");
+  codec.encode.tolerance_mm = args.get_double("corrective-tolerance-mm");
+  if (codec.encode.tolerance_mm <= 0.0) throw UsageError("oris solve: --corrective-tolerance-mm must be > 0");
+  codec.encode.portable_tolerance_mm = args.get_double("portable-tolerance-mm");
+  if (codec.encode.portable_tolerance_mm <= 0.0) throw UsageError("oris solve: --portable-tolerance-mm must be > 0");
+  if (args.get("corrective-rank") != "auto") {
+    const long rank = args.get_int("corrective-rank");
+    if (rank < 0 || rank > static_cast<long>(CorrectiveStream::kMaxRank))
+      throw UsageError("oris solve: --corrective-rank must be auto or in 0.." +
+                       std::to_string(CorrectiveStream::kMaxRank));
+    codec.encode.rank = static_cast<int>(rank);
+    codec.encode.max_rank = std::max(codec.encode.max_rank, codec.encode.rank);
+  }
+  codec.encode.portable = !args.has("no-portable");
+  codec.encode.threads = options.threads;
 
   const LoadedRig loaded = load_rig(rig_path);
   const BlendshapeRig& rig = loaded.rig;
@@ -200,6 +236,14 @@ int run_solve(int argc, char** argv) {
     progress.advance(first - solve_from);
   }
 
+  if (clip.correctives) {
+    try {
+      report.set_correctives(encode_clip_correctives(clip, codec));
+    } catch (const std::invalid_argument& e) {  // options the encoder refuses for this shot
+      throw UsageError(std::string("oris solve: ") + e.what());
+    }
+    report.set_corrective_options(corrective_options_json(codec));
+  }
   nlohmann::ordered_json provenance = report.provenance();
   provenance["pre_roll"] = first - solve_from;
   clip.provenance_json = provenance.dump();

@@ -29,7 +29,7 @@ const Subcommand kSubcommands[] = {
     {"", "merge", oris::cli::run_merge, "join solved chunks into one shot"},
     {"", "eval", oris::cli::run_eval, "vertex error per region in mm"},
     {"", "retarget", oris::cli::run_retarget, "transfer a clip onto a creature"},
-    {"", "bake", oris::cli::run_bake, "play a clip through the runtime and write every frame's mesh"},
+    {"", "bake", oris::cli::run_bake, "every frame's mesh of a clip as a PC2 (exact or portable correctives)"},
     {"", "render", oris::cli::run_render, "a headless render of one frame"},
     {"", "inspect", oris::cli::run_inspect, "what a clip holds"},
 };

@@ -103,6 +103,7 @@ Json SolveReport::provenance() const {
                     {"bundles", o.corrective.bundles},
                     {"curves", o.corrective.curves},
                     {"lids", o.corrective.lids}}}};
+  if (!corrective_options_.is_null()) options["corrective_codec"] = corrective_options_;
   return {{"tool", "oris solve"}, {"rig", rig_path_}, {"capture", capture_path_}, {"options", options}};
 }
 
@@ -118,6 +119,7 @@ Json SolveReport::json(double setup_ms, double total_s) const {
   j["carried_frames"] = carried_;
   j["ms_per_frame"] = times_json(time_totals_, frame_count_ ? 1.0 / frame_count_ : 0.0);
   j["residuals"] = {{"fit", fit_totals_.json()}, {"final", final_totals_.json()}};
+  j["correctives"] = correctives_ ? correctives_->json() : Json();
   j["frames"] = frames_;
   return j;
 }
@@ -139,6 +141,20 @@ void SolveReport::print_summary(const std::string& out_path, double setup_ms, do
   line("lids 3D mm", fit_totals_.lids_3d_mm, final_totals_.lids_3d_mm);
   line("bundles mm", fit_totals_.bundles_mm, final_totals_.bundles_mm);
   line("holdout px", fit_totals_.holdout_px, final_totals_.holdout_px);
+  if (!correctives_) return;
+  const ClipCorrectiveSummary& c = *correctives_;
+  const double ratio = c.raw_bytes ? 100.0 * static_cast<double>(c.stored_bytes) / static_cast<double>(c.raw_bytes) : 0.0;
+  if (c.codec == "raw")
+    std::printf("  correctives: raw, %zu vertices, %zu bytes\n", c.vertices, c.stored_bytes);
+  else
+    std::printf("  correctives: %s rank %d, %zu of %zu raw bytes (%.2f%%), max error %.4f mm (p99 %.4f, tolerance %g)\n",
+                c.codec.c_str(), c.rank, c.stored_bytes, c.raw_bytes, ratio, c.max_error_mm, c.p99_error_mm,
+                c.tolerance_mm);
+  if (c.portable)
+    std::printf("  portable: %d morph targets on %zu vertices, max error %.4f mm (p99 %.4f, tolerance %g)\n",
+                c.portable_targets, c.portable_vertices, c.portable_max_error_mm, c.portable_p99_error_mm,
+                c.portable_tolerance_mm);
+  if (c.encode_ms > 0) std::printf("  corrective encode %.0f ms\n", c.encode_ms);
 }
 
 }  // namespace oris::cli

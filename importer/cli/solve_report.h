@@ -1,12 +1,15 @@
 // SolveReport: what `oris solve --report` writes (and the summary it prints): per frame the residuals
 // of every constraint kind after step 1 and after step 2, the contour candidate chosen per curve and
-// camera, iterations and milliseconds per stage; over the run, the same aggregated.
+// camera, iterations and milliseconds per stage; over the run, the same aggregated; how the correctives
+// were stored (codec, sizes, measured errors).
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "clip_corrective_encoding.h"
 #include "oris/importer/capture.h"
 #include "oris/importer/solve_shot.h"
 
@@ -17,6 +20,10 @@ class SolveReport {
   SolveReport(const Capture& capture, const ShotSolver& solver, std::string rig_path, std::string capture_path);
 
   void add(const FrameSolve& frame);  // in frame order
+  // After the solve: how the clip stores the correctives (the report's "correctives"; null when none)
+  // and the codec options (in the provenance's options as "corrective_codec").
+  void set_correctives(const ClipCorrectiveSummary& summary) { correctives_ = summary; }
+  void set_corrective_options(nlohmann::ordered_json options) { corrective_options_ = std::move(options); }
 
   // The rig, capture and options the solve used (also stored in the clip).
   nlohmann::ordered_json provenance() const;
@@ -46,6 +53,8 @@ class SolveReport {
   KindTotals fit_totals_, final_totals_;
   StageTimes time_totals_;
   int frame_count_ = 0;
+  std::optional<ClipCorrectiveSummary> correctives_;
+  nlohmann::ordered_json corrective_options_;  // null until set
 };
 
 }  // namespace oris::cli

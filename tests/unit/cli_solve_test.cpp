@@ -29,6 +29,30 @@ using oris::test::slurp;
 constexpr int kFirstFrame = 101, kFrames = 12;
 constexpr int kLastFrame = kFirstFrame + kFrames - 1;
 constexpr double kFps = 24.0;  // not the default 30, so the clip's fps must come from the capture
+constexpr double kToleranceMm = 0.1, kPortableToleranceMm = 0.5;  // the codec defaults
+
+// Every frame's exact corrective deltas of a clip (frames x #C x 3, metres), whatever its codec.
+std::vector<float> decoded_correctives(const oris::gltf::Clip& clip) {
+  const oris::gltf::ClipCorrectiveDecoder decoder(clip);
+  std::vector<float> all;
+  for (int f = 0; f < decoder.frame_count(); ++f) {
+    const std::vector<float> one = decoder.decode(f);
+    all.insert(all.end(), one.begin(), one.end());
+  }
+  return all;
+}
+
+// The largest per-vertex Euclidean distance between two sets of xyz triples, metres.
+double max_distance(const std::vector<float>& a, const std::vector<float>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  double worst = 0.0;
+  for (size_t i = 0; i + 2 < std::min(a.size(), b.size()); i += 3) {
+    double d2 = 0.0;
+    for (size_t c = 0; c < 3; ++c) d2 += (double{a[i + c]} - b[i + c]) * (double{a[i + c]} - b[i + c]);
+    worst = std::max(worst, std::sqrt(d2));
+  }
+  return worst;
+}
 
 // The output files of one solve, all in `dir`.
 struct SolveFiles {
@@ -152,15 +176,18 @@ TEST(CliSolve, DefaultSolveWritesClipPc2WeightsAndReportThatAgree) {
   for (int v : desc.fixed_vertices) expected_set.erase(v);
   const std::vector<uint32_t> expected(expected_set.begin(), expected_set.end());
   EXPECT_EQ(clip.correctives->vertices, expected);
+  EXPECT_EQ(clip.correctives->codec, "pca_residual");  // compressed by default
   const size_t corrective_count = clip.correctives->vertices.size();
-  ASSERT_EQ(clip.correctives->deltas.size(), kFrames * corrective_count * 3);
+  const std::vector<float> deltas = decoded_correctives(clip);
+  ASSERT_EQ(deltas.size(), kFrames * corrective_count * 3);
   float largest_delta = 0.0f;
-  for (float d : clip.correctives->deltas) largest_delta = std::max(largest_delta, std::abs(d));
+  for (float d : deltas) largest_delta = std::max(largest_delta, std::abs(d));
   EXPECT_GT(largest_delta, 0.0f);   // step 2 moved something
   EXPECT_LT(largest_delta, 0.01f);  // ... by less than a centimetre
 
   // The PC2: one sample per frame from the first frame, each the clip's mesh at that frame (neutral +
-  // weighted targets + corrective), in metres.
+  // weighted targets + corrective), in metres: the uncompressed solve, so within the codec's tolerance
+  // of the clip's decoded corrective on every vertex.
   const oris::PointCache pc2 = oris::read_point_cache(whole().pc2.string());
   EXPECT_EQ(pc2.start_frame, static_cast<float>(kFirstFrame));
   ASSERT_EQ(pc2.sample_count, kFrames);
@@ -174,10 +201,14 @@ TEST(CliSolve, DefaultSolveWritesClipPc2WeightsAndReportThatAgree) {
     }
     for (size_t c = 0; c < corrective_count; ++c)
       for (size_t k = 0; k < 3; ++k)
-        mesh[clip.correctives->vertices[c] * 3 + k] += clip.correctives->deltas[(f * corrective_count + c) * 3 + k];
-    for (size_t i = 0; i < mesh.size(); ++i) worst_m = std::max(worst_m, std::abs(mesh[i] - pc2.sample(f)[i]));
+        mesh[clip.correctives->vertices[c] * 3 + k] += deltas[(f * corrective_count + c) * 3 + k];
+    for (size_t v = 0; v < vertices; ++v) {
+      double d2 = 0.0;
+      for (size_t k = 0; k < 3; ++k) d2 += std::pow(mesh[v * 3 + k] - pc2.sample(f)[v * 3 + k], 2);
+      worst_m = std::max(worst_m, std::sqrt(d2));
+    }
   }
-  EXPECT_LT(worst_m, 1e-6);
+  EXPECT_LE(worst_m, kToleranceMm * 1e-3 + 1e-6);
 
   // The report.
   const Json report = read_json(whole().report);
@@ -239,7 +270,8 @@ TEST(CliSolve, ChunksMergedOutOfOrderEqualTheWholeRun) {
   std::vector<std::string> chunk_files;
   for (size_t i = 0; i < ranges.size(); ++i) {
     const SolveFiles out = files_in(s.dir / ("chunk" + std::to_string(i)));
-    const auto run = solve(s.rig, s.capture, out, {"--frames", ranges[i]});
+    // Chunks keep raw correctives (the farm's way): the merge compresses the whole shot once.
+    const auto run = solve(s.rig, s.capture, out, {"--frames", ranges[i], "--corrective-codec", "raw"});
     ASSERT_EQ(run.exit_code, 0) << ranges[i] << ": " << run.err;
     const oris::gltf::Clip chunk = oris::gltf::read_clip(out.clip.string());
     EXPECT_EQ(chunk.start_frame, kFirstFrame + 4 * static_cast<int>(i));
@@ -267,9 +299,9 @@ TEST(CliSolve, ChunksMergedOutOfOrderEqualTheWholeRun) {
     ASSERT_NEAR(merged.weights[i], whole_clip.weights[i], 1e-6) << "weight " << i;
   ASSERT_TRUE(merged.correctives && whole_clip.correctives);
   EXPECT_EQ(merged.correctives->vertices, whole_clip.correctives->vertices);
-  ASSERT_EQ(merged.correctives->deltas.size(), whole_clip.correctives->deltas.size());
-  for (size_t i = 0; i < whole_clip.correctives->deltas.size(); ++i)
-    ASSERT_NEAR(merged.correctives->deltas[i], whole_clip.correctives->deltas[i], 1e-6) << "corrective delta " << i;
+  // The chunks' correctives are the whole run's: the merged clip (compressed once from the raw chunks) and
+  // the whole run's are each within the codec's tolerance of the solve.
+  EXPECT_LE(max_distance(decoded_correctives(merged), decoded_correctives(whole_clip)), 2 * kToleranceMm * 1e-3 + 1e-6);
 
   // No pre-roll for a middle chunk still solves it (its warm start differs; no equality asserted).
   const SolveFiles cold = files_in(s.dir / "chunk_cold");
@@ -295,6 +327,70 @@ TEST(CliSolve, NoCorrectivesWritesStepOneOnly) {
       EXPECT_EQ(frame["residuals"]["final"][kind], frame["residuals"]["fit"][kind]) << frame["frame"] << " " << kind;
   // Step 1 is the same with or without step 2.
   EXPECT_EQ(slurp(out.csv), slurp(whole().csv));
+  EXPECT_TRUE(report["correctives"].is_null());
+  EXPECT_FALSE(oris::gltf::read_clip(out.clip.string()).portable.has_value());
+}
+
+TEST(CliSolve, ReportSaysHowTheClipStoresTheCorrectives) {
+  const oris::gltf::Clip clip = oris::gltf::read_clip(whole().clip.string());
+  ASSERT_TRUE(clip.correctives && clip.portable);
+  const Json c = read_json(whole().report)["correctives"];
+  ASSERT_TRUE(c.is_object()) << c.dump();
+  EXPECT_EQ(c["codec"], "pca_residual");
+  EXPECT_EQ(c["frames"], kFrames);
+  EXPECT_EQ(c["vertices"], clip.correctives->vertices.size());
+  EXPECT_EQ(c["stream_bytes"], clip.correctives->stream.size());
+  EXPECT_EQ(c["raw_bytes"], kFrames * clip.correctives->vertices.size() * 12);
+  EXPECT_LT(c["stream_bytes"].get<double>(), c["raw_bytes"].get<double>());
+  EXPECT_NEAR(c["ratio"].get<double>(), c["stream_bytes"].get<double>() / c["raw_bytes"].get<double>(), 1e-12);
+  EXPECT_GE(c["rank"].get<int>(), 0);
+  EXPECT_EQ(c["tolerance_mm"], kToleranceMm);
+  EXPECT_LE(c["max_error_mm"].get<double>(), kToleranceMm);
+  EXPECT_LE(c["p99_error_mm"].get<double>(), c["max_error_mm"].get<double>());
+  EXPECT_EQ(c["max_error_mm"].get<double>(), clip.correctives->max_error_mm);
+  const Json& p = c["portable"];
+  EXPECT_EQ(p["targets"], clip.portable->target_deltas.size());
+  EXPECT_EQ(p["tolerance_mm"], kPortableToleranceMm);
+  EXPECT_LE(p["max_error_mm"].get<double>(), kPortableToleranceMm);
+  EXPECT_GE(c["encode_ms"].get<double>(), 0.0);
+  const Json options = read_json(whole().report)["provenance"]["options"]["corrective_codec"];
+  EXPECT_EQ(options["codec"], "pca_residual");
+  EXPECT_EQ(Json::parse(clip.provenance_json)["options"]["corrective_codec"], options);  // the clip says so too
+}
+
+TEST(CliSolve, CorrectiveCodecFlagsDoWhatTheySay) {
+  const Shot& s = shot();
+  // Raw, no portable targets: the deltas as solved, the PC2 unchanged.
+  const SolveFiles raw = files_in(s.dir / "codec_raw");
+  auto run = solve(s.rig, s.capture, raw, {"--corrective-codec", "raw", "--no-portable"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const oris::gltf::Clip raw_clip = oris::gltf::read_clip(raw.clip.string());
+  ASSERT_TRUE(raw_clip.correctives.has_value());
+  EXPECT_EQ(raw_clip.correctives->codec, "raw");
+  EXPECT_FALSE(raw_clip.portable.has_value());
+  EXPECT_EQ(slurp(raw.pc2), slurp(whole().pc2));
+  Json c = read_json(raw.report)["correctives"];
+  EXPECT_EQ(c["codec"], "raw");
+  EXPECT_EQ(c["stream_bytes"], c["raw_bytes"]);
+  EXPECT_TRUE(c["portable"].is_null());
+  // The default clip decodes to within the tolerance of these raw deltas.
+  const double error_m = max_distance(decoded_correctives(oris::gltf::read_clip(whole().clip.string())),
+                                      raw_clip.correctives->deltas);
+  EXPECT_LE(error_m, kToleranceMm * 1e-3 + 1e-7);
+  EXPECT_GT(error_m, 0.0);  // and it is compressed, not a copy
+
+  // A forced rank and a looser tolerance.
+  const SolveFiles ranked = files_in(s.dir / "codec_rank");
+  run = solve(s.rig, s.capture, ranked, {"--corrective-rank", "2", "--corrective-tolerance-mm", "0.3",
+                                         "--portable-tolerance-mm", "1"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  c = read_json(ranked.report)["correctives"];
+  EXPECT_EQ(c["rank"], 2);
+  EXPECT_EQ(c["tolerance_mm"], 0.3);
+  EXPECT_LE(c["max_error_mm"].get<double>(), 0.3);
+  EXPECT_LE(c["portable"]["max_error_mm"].get<double>(), 1.0);
+  const oris::gltf::Clip ranked_clip = oris::gltf::read_clip(ranked.clip.string());
+  EXPECT_LE(max_distance(decoded_correctives(ranked_clip), raw_clip.correctives->deltas), 0.3e-3 + 1e-7);
 }
 
 TEST(CliSolve, NoContoursReportsNoContourChoices) {
@@ -414,9 +510,8 @@ TEST(CliSolve, FrameWithNothingTrackedCarriesThePreviousResult) {
   // The clip's corrective is carried too.
   const oris::gltf::Clip clip = oris::gltf::read_clip(out.clip.string());
   ASSERT_TRUE(clip.correctives.has_value());
-  const size_t per_frame = clip.correctives->vertices.size() * 3;
-  const auto at = [&](Eigen::Index r) { return clip.correctives->deltas.begin() + static_cast<long>(r * per_frame); };
-  EXPECT_TRUE(std::equal(at(row), at(row + 1), at(row - 1)));
+  const oris::gltf::ClipCorrectiveDecoder decoder(clip);
+  EXPECT_LE(max_distance(decoder.decode(static_cast<int>(row)), decoder.decode(static_cast<int>(row - 1))), 1e-9);
 }
 
 // Exit code `code`, stderr containing every one of `needles`, and nothing at all in the output folder.
@@ -452,6 +547,11 @@ TEST(CliSolve, BadUsageExits2AndWritesNothing) {
   expect_refused("frames_single", 2, {"--frames", "5"}, {"--frames"});
   expect_refused("threads_zero", 2, {"--threads", "0"}, {"--threads"});
   expect_refused("unknown_flag", 2, {"--bogus"}, {"--bogus"});
+  expect_refused("codec_unknown", 2, {"--corrective-codec", "draco"}, {"--corrective-codec", "draco"});
+  expect_refused("tolerance_zero", 2, {"--corrective-tolerance-mm", "0"}, {"--corrective-tolerance-mm"});
+  expect_refused("portable_tolerance_negative", 2, {"--portable-tolerance-mm", "-1"}, {"--portable-tolerance-mm"});
+  expect_refused("rank_negative", 2, {"--corrective-rank", "-3"}, {"--corrective-rank"});
+  expect_refused("rank_word", 2, {"--corrective-rank", "many"}, {"--corrective-rank"});
   EXPECT_EQ(run_oris({"solve", "--help"}).exit_code, 0);
 }
 

@@ -1,0 +1,182 @@
+// `oris bake` of clips `oris solve` wrote on a procedural shot: the default (compressed) clip bakes to
+// the uncompressed solve (`oris solve --pc2`) within the corrective tolerance on every vertex of every
+// frame, `--portable` (the morph targets alone, what a plain glTF viewer shows) within the portable
+// tolerance, a raw-codec clip to float precision, `--no-correctives` to the blendshape sum; bad input
+// exits 1 naming the file or node, and --overrides (issue 6) is refused, with nothing written.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "oris/gltf/clip.h"
+#include "oris/importer/point_cache_io.h"
+#include "procedural_shot.h"
+#include "run_oris.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using oris::test::max_vertex_distance_m;
+using oris::test::run_oris;
+
+constexpr int kFirstFrame = 40, kFrames = 8;
+constexpr double kToleranceMm = 0.1, kPortableToleranceMm = 0.5;
+constexpr double kFloatSlackM = 1e-6;  // float32 positions of about 0.1 m, summed over 60 targets
+
+struct Solved {
+  fs::path clip, pc2;
+};
+
+struct Fixture {
+  oris::test::ProceduralShot shot;
+  Solved compressed, raw;
+};
+
+Solved solve(const oris::test::ProceduralShot& shot, const std::string& name, const std::vector<std::string>& extra) {
+  Solved s{shot.dir / (name + ".glb"), shot.dir / (name + ".pc2")};
+  std::vector<std::string> args = {"solve",          "--rig", shot.rig.string(),    "--capture", shot.capture.string(),
+                                   "--out",          s.clip.string(), "--pc2", s.pc2.string(), "--threads",
+                                   "2",              "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto run = run_oris(args);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  return s;
+}
+
+// The shot, solved once with the default codec and once with raw correctives.
+const Fixture& fixture() {
+  static const Fixture f = [] {
+    Fixture k;
+    k.shot = oris::test::make_procedural_shot("cli_bake", kFrames, kFirstFrame, 30.0);
+    k.compressed = solve(k.shot, "default", {});
+    k.raw = solve(k.shot, "raw", {"--corrective-codec", "raw"});
+    return k;
+  }();
+  static const oris::test::RemoveDirIfAllPassed cleanup{f.shot.dir};
+  return f;
+}
+
+// `oris bake CLIP --node actor --pc2 OUT` plus `extra`; returns the cache (after asserting success).
+oris::PointCache bake(const fs::path& clip, const std::string& name, const std::vector<std::string>& extra = {}) {
+  const fs::path out = fixture().shot.dir / (name + ".baked.pc2");
+  std::vector<std::string> args = {"bake", clip.string(), "--node", "actor", "--pc2", out.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto run = run_oris(args);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  return oris::read_point_cache(out.string());
+}
+
+TEST(CliBake, DefaultClipMatchesTheUncompressedSolveWithinTheTolerance) {
+  const Fixture& f = fixture();
+  const oris::gltf::Clip clip = oris::gltf::read_clip(f.compressed.clip.string());
+  ASSERT_TRUE(clip.correctives.has_value());
+  EXPECT_EQ(clip.correctives->codec, "pca_residual");
+  EXPECT_TRUE(clip.correctives->deltas.empty());
+  EXPECT_FALSE(clip.correctives->stream.empty());
+
+  const oris::PointCache solved = oris::read_point_cache(f.compressed.pc2.string());
+  const oris::PointCache baked = bake(f.compressed.clip, "default");
+  EXPECT_EQ(baked.start_frame, static_cast<float>(kFirstFrame));
+  EXPECT_EQ(baked.sample_count, kFrames);
+  const double error_m = max_vertex_distance_m(baked, solved);
+  std::printf("bake of the default clip vs oris solve --pc2: max %.6f mm (tolerance %.3f mm)\n", error_m * 1e3,
+              kToleranceMm);
+  EXPECT_LE(error_m, kToleranceMm * 1e-3 + kFloatSlackM);
+
+  // Not vacuous: without the corrective the meshes are further off than the tolerance.
+  const double blend_only_m = max_vertex_distance_m(bake(f.compressed.clip, "default_nocorr", {"--no-correctives"}), solved);
+  std::printf("blendshapes only vs oris solve --pc2: max %.6f mm\n", blend_only_m * 1e3);
+  EXPECT_GT(blend_only_m, 2 * kToleranceMm * 1e-3);
+}
+
+TEST(CliBake, PortableMorphTargetsMatchTheSolveWithinThePortableTolerance) {
+  const Fixture& f = fixture();
+  const oris::gltf::Clip clip = oris::gltf::read_clip(f.compressed.clip.string());
+  ASSERT_TRUE(clip.portable.has_value());
+  EXPECT_GE(clip.portable->target_deltas.size(), 1u);
+  const oris::PointCache baked = bake(f.compressed.clip, "portable", {"--portable"});
+  const double error_m = max_vertex_distance_m(baked, oris::read_point_cache(f.compressed.pc2.string()));
+  std::printf("bake --portable vs oris solve --pc2: max %.6f mm (tolerance %.3f mm)\n", error_m * 1e3,
+              kPortableToleranceMm);
+  EXPECT_LE(error_m, kPortableToleranceMm * 1e-3 + kFloatSlackM);
+}
+
+TEST(CliBake, RawClipBakesToTheSolveToFloatPrecision) {
+  const Fixture& f = fixture();
+  const oris::gltf::Clip clip = oris::gltf::read_clip(f.raw.clip.string());
+  ASSERT_TRUE(clip.correctives.has_value());
+  EXPECT_EQ(clip.correctives->codec, "raw");
+  // --pc2 is the uncompressed solve whatever the codec.
+  EXPECT_EQ(oris::test::slurp(f.raw.pc2), oris::test::slurp(f.compressed.pc2));
+  const double error_m = max_vertex_distance_m(bake(f.raw.clip, "raw"), oris::read_point_cache(f.raw.pc2.string()));
+  std::printf("bake of the raw clip vs oris solve --pc2: max %.3g m\n", error_m);
+  EXPECT_LE(error_m, 1e-6);
+}
+
+TEST(CliBake, NoCorrectivesIsTheBlendshapeSum) {
+  const Fixture& f = fixture();
+  const oris::gltf::Clip clip = oris::gltf::read_clip(f.compressed.clip.string());
+  const oris::PointCache baked = bake(f.compressed.clip, "nocorr", {"--no-correctives"});
+  ASSERT_EQ(baked.sample_count, kFrames);
+  ASSERT_EQ(static_cast<size_t>(baked.point_count), clip.mesh.vertex_count());
+  const size_t targets = clip.mesh.target_count();
+  double worst_m = 0.0;
+  for (int s = 0; s < kFrames; ++s) {
+    for (size_t i = 0; i < clip.mesh.positions.size(); ++i) {
+      double x = clip.mesh.positions[i];
+      for (size_t t = 0; t < targets; ++t) x += double{clip.weights[s * targets + t]} * clip.mesh.target_deltas[t][i];
+      worst_m = std::max(worst_m, std::abs(x - baked.sample(s)[i]));
+    }
+  }
+  EXPECT_LE(worst_m, 1e-6);
+}
+
+TEST(CliBake, BadInputExits1NamingTheFileOrNodeAndWritesNothing) {
+  const Fixture& f = fixture();
+  const fs::path out = f.shot.dir / "refused.pc2";
+  const fs::path missing = f.shot.dir / "no_such_clip.glb";
+  auto run = run_oris({"bake", missing.string(), "--node", "actor", "--pc2", out.string()});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_NE(run.err.find(missing.string()), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(out));
+
+  for (const char* node : {"creature", "nose"}) {
+    run = run_oris({"bake", f.compressed.clip.string(), "--node", node, "--pc2", out.string()});
+    EXPECT_EQ(run.exit_code, 1) << node << ": " << run.err;
+    EXPECT_NE(run.err.find(node), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find(f.compressed.clip.string()), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(out)) << node;
+  }
+
+  // A clip cut short.
+  const std::string bytes = oris::test::slurp(f.compressed.clip);
+  const fs::path truncated = f.shot.dir / "truncated.glb";
+  {
+    std::ofstream(truncated, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  }
+  run = run_oris({"bake", truncated.string(), "--node", "actor", "--pc2", out.string()});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_NE(run.err.find(truncated.string()), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CliBake, OverridesAreRefusedAsNotBuiltYet) {
+  // Refused before anything is read, so no solved clip is needed.
+  const fs::path dir = oris::test::fresh_temp_dir("cli_bake_overrides");
+  const fs::path out = dir / "overrides.pc2", clip = dir / "clip.glb";
+  const auto run = run_oris({"bake", clip.string(), "--node", "actor", "--pc2", out.string(), "--overrides", "o.json"});
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("not built yet"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("runtime"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(run_oris({"bake", "--help"}).exit_code, 0);
+  EXPECT_EQ(run_oris({"bake", clip.string(), "--pc2", out.string()}).exit_code, 2);  // no --node
+  EXPECT_EQ(run_oris({"bake", clip.string(), "--node", "actor", "--pc2", out.string(), "--portable", "--no-correctives"})
+                .exit_code,
+            2);
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove_all(dir);
+}
+
+}  // namespace
