@@ -3,10 +3,6 @@
 
 namespace oris::cli {
 
-int run_rig_creature(int argc, char** argv) {
-  return not_built(argc, argv, "oris rig creature", "oris rig creature RIG.glb --preset wide-mouth --out CREATURE.glb",
-                   "issue 7 (retargeting)");
-}
 int run_retarget(int argc, char** argv) {
   return not_built(argc, argv, "oris retarget",
                    "oris retarget --clip ACTOR.glb --creature CREATURE.glb --out OUT.glb [--lip-threshold D]",

@@ -39,7 +39,7 @@ TEST(CliDispatch, EverySubcommandHasHelp) {
 
 TEST(CliDispatch, UnbuiltSubcommandsExitTwoSayingSo) {
   for (std::vector<std::string> cmd :
-       std::vector<std::vector<std::string>>{{"retarget"}, {"render"}, {"rig", "creature"}}) {
+       std::vector<std::vector<std::string>>{{"retarget"}, {"render"}}) {
     const auto run = run_oris(cmd);
     EXPECT_EQ(run.exit_code, 2) << cmd[0];
     EXPECT_NE(run.err.find("not built yet"), std::string::npos) << cmd[0] << ": " << run.err;
