@@ -2,6 +2,7 @@
 file(GLOB ORIS_RUNTIME_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(oris_runtime STATIC ${ORIS_RUNTIME_SOURCES})
 target_include_directories(oris_runtime PUBLIC ${PROJECT_SOURCE_DIR}/sdk/include)
+set_target_properties(oris_runtime PROPERTIES CXX_STANDARD 17)  # engines link it: C++17, as issue 6 asks
 target_compile_definitions(oris_runtime PRIVATE ORIS_VERSION_STRING="${PROJECT_VERSION}")
 
 # oris_gltf: glTF 2.0 loading and writing (tinygltf), its own library so the runtime core never sees JSON.

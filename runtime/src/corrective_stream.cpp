@@ -2,7 +2,6 @@
 #include "oris/corrective_stream.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -30,19 +29,36 @@ uint32_t load_u32(const uint8_t* p) {
   return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
 }
 
-float load_f32(const uint8_t* p) { return std::bit_cast<float>(load_u32(p)); }
+// std::bit_cast without C++20 (the runtime is C++17).
+template <class To, class From>
+To bits_as(From from) {
+  static_assert(sizeof(To) == sizeof(From));
+  To to;
+  std::memcpy(&to, &from, sizeof(To));
+  return to;
+}
+
+// True on a little-endian host (folded to a constant by the compiler).
+bool host_is_little_endian() {
+  const uint16_t one = 1;
+  uint8_t first;
+  std::memcpy(&first, &one, 1);
+  return first == 1;
+}
+
+float load_f32(const uint8_t* p) { return bits_as<float>(load_u32(p)); }
 
 // Copies `count` little-endian values of T from `src` into `dst`.
 template <class T>
 void load_array(const uint8_t* src, size_t count, T* dst) {
-  if constexpr (std::endian::native == std::endian::little || sizeof(T) == 1) {
+  if (host_is_little_endian() || sizeof(T) == 1) {
     if (count > 0) std::memcpy(dst, src, count * sizeof(T));
   } else {
     using U = std::make_unsigned_t<std::conditional_t<std::is_floating_point_v<T>, int32_t, T>>;
     for (size_t i = 0; i < count; ++i) {
       U v = 0;
       for (size_t b = 0; b < sizeof(T); ++b) v = U(v | U(U(src[i * sizeof(T) + b]) << (8 * b)));
-      dst[i] = std::bit_cast<T>(v);
+      dst[i] = bits_as<T>(v);
     }
   }
 }
@@ -50,13 +66,13 @@ void load_array(const uint8_t* src, size_t count, T* dst) {
 template <class T>
 void store_le(std::string& out, T value) {
   using U = std::make_unsigned_t<std::conditional_t<std::is_floating_point_v<T>, int32_t, T>>;
-  const U v = std::bit_cast<U>(value);
+  const U v = bits_as<U>(value);
   for (size_t b = 0; b < sizeof(T); ++b) out.push_back(char(uint8_t(v >> (8 * b))));
 }
 
 template <class T>
 void store_array(std::string& out, const std::vector<T>& values) {
-  if constexpr (std::endian::native == std::endian::little || sizeof(T) == 1) {
+  if (host_is_little_endian() || sizeof(T) == 1) {
     if (!values.empty()) out.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
   } else {
     for (const T& v : values) store_le(out, v);
