@@ -58,20 +58,6 @@ WeightOverride parse_override(const JsonField& f) {
 
 }  // namespace
 
-const char* override_mode_name(OverrideMode mode) {
-  switch (mode) {
-    case OverrideMode::kReplace:
-      return "replace";
-    case OverrideMode::kAdd:
-      return "add";
-    case OverrideMode::kMultiply:
-      return "multiply";
-    case OverrideMode::kMute:
-      return "mute";
-  }
-  return "?";
-}
-
 void validate_overrides(const Overrides& overrides, const std::string& file) {
   if (!std::isfinite(overrides.corrective_amount) || overrides.corrective_amount < 0.0)
     throw InputError(file, "corrective_amount",

@@ -1,0 +1,305 @@
+// The runtime clip: validation and the per-node evaluation layout (sdk/include/oris/runtime/clip.h).
+#include "oris/runtime/clip.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+
+namespace oris::runtime {
+
+namespace {
+
+// Gaps of at most this many unmoved vertices inside a target are filled with zero deltas, so a target
+// is a few long contiguous runs (a zero multiply-add costs less than starting a run).
+constexpr uint32_t kMaxRunGapVertices = 4;
+
+bool all_finite(const std::vector<float>& v, size_t* bad) {
+  for (size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i])) {
+      *bad = i;
+      return false;
+    }
+  return true;
+}
+
+std::string node_prefix(size_t n, const NodeData& node) {
+  return "nodes[" + std::to_string(n) + "] (" + node.name + "): ";
+}
+
+// "" when `indices` are strictly increasing and < limit, else the problem at `field`[i].
+std::string check_increasing(const uint32_t* indices, size_t count, size_t limit, const std::string& field,
+                             size_t index_base) {
+  for (size_t i = 0; i < count; ++i) {
+    const std::string at = field + "[" + std::to_string(index_base + i) + "]: " + std::to_string(indices[i]);
+    if (indices[i] >= limit) return at + " >= vertex count " + std::to_string(limit);
+    if (i > 0 && indices[i] <= indices[i - 1]) return at + " not above the previous " + std::to_string(indices[i - 1]);
+  }
+  return "";
+}
+
+std::string validate_track(const WeightTrack& track, size_t targets) {
+  if (track.times.empty()) return "weights.times: expected at least one key";
+  size_t bad = 0;
+  if (!all_finite(track.times, &bad)) return "weights.times[" + std::to_string(bad) + "]: expected a finite time";
+  for (size_t k = 1; k < track.times.size(); ++k)
+    if (!(track.times[k] > track.times[k - 1]))
+      return "weights.times[" + std::to_string(k) + "]: expected strictly increasing key times";
+  const size_t per_key = (track.interpolation == Interpolation::kCubicSpline ? 3 : 1) * targets;
+  if (track.values.size() != track.times.size() * per_key)
+    return "weights.values: expected " + std::to_string(track.times.size()) + " keys x " +
+           (track.interpolation == Interpolation::kCubicSpline ? "3 x " : "") + std::to_string(targets) +
+           " targets = " + std::to_string(track.times.size() * per_key) + " floats (" +
+           interpolation_name(track.interpolation) + "), got " + std::to_string(track.values.size());
+  if (!all_finite(track.values, &bad)) return "weights.values[" + std::to_string(bad) + "]: expected a finite value";
+  return "";
+}
+
+std::string validate_targets(const MorphTargets& t, size_t vertex_count) {
+  std::set<std::string> names;
+  for (size_t k = 0; k < t.names.size(); ++k) {
+    if (t.names[k].empty()) return "targets.names[" + std::to_string(k) + "]: expected a non-empty name";
+    if (!names.insert(t.names[k]).second)
+      return "targets.names[" + std::to_string(k) + "]: \"" + t.names[k] + "\" appears twice";
+  }
+  if (t.offsets.size() != t.names.size() + 1)
+    return "targets.offsets: expected #targets + 1 = " + std::to_string(t.names.size() + 1) + " offsets, got " +
+           std::to_string(t.offsets.size());
+  if (t.offsets[0] != 0) return "targets.offsets[0]: expected 0";
+  for (size_t k = 1; k < t.offsets.size(); ++k)
+    if (t.offsets[k] < t.offsets[k - 1]) return "targets.offsets[" + std::to_string(k) + "]: expected non-decreasing offsets";
+  if (t.offsets.back() != t.vertices.size())
+    return "targets.offsets[" + std::to_string(t.names.size()) + "]: expected " + std::to_string(t.vertices.size()) +
+           " (targets.vertices' size), got " + std::to_string(t.offsets.back());
+  // The run layout holds at most 3 (1 + kMaxRunGapVertices) floats per entry, indexed by uint32.
+  if (t.vertices.size() > std::numeric_limits<uint32_t>::max() / (3 * (1 + kMaxRunGapVertices)))
+    return "targets.vertices: " + std::to_string(t.vertices.size()) + " entries, expected fewer than " +
+           std::to_string(std::numeric_limits<uint32_t>::max() / (3 * (1 + kMaxRunGapVertices)));
+  if (t.deltas.size() != 3 * t.vertices.size())
+    return "targets.deltas: expected 3 x " + std::to_string(t.vertices.size()) + " floats, got " +
+           std::to_string(t.deltas.size());
+  size_t bad = 0;
+  if (!all_finite(t.deltas, &bad)) return "targets.deltas[" + std::to_string(bad) + "]: expected a finite delta";
+  for (size_t k = 0; k < t.names.size(); ++k) {
+    const std::string problem = check_increasing(t.vertices.data() + t.offsets[k], t.offsets[k + 1] - t.offsets[k],
+                                                 vertex_count, "targets.vertices", t.offsets[k]);
+    if (!problem.empty()) return problem + " (target " + t.names[k] + ")";
+  }
+  return "";
+}
+
+std::string validate_correctives(const NodeCorrectives& c, size_t vertex_count, int frame_count) {
+  const bool has_stream = !c.stream.empty(), has_raw = !c.raw.empty();
+  if (!c.present()) {
+    if (has_stream || has_raw) return "correctives.vertices: expected the corrective vertices with the deltas";
+    return "";
+  }
+  std::string problem = check_increasing(c.vertices.data(), c.vertices.size(), vertex_count, "correctives.vertices", 0);
+  if (!problem.empty()) return problem;
+  const size_t cv = c.vertices.size();
+  if (has_stream == has_raw) return "correctives: expected either a stream or raw deltas";
+  if (has_stream) {
+    if (size_t(c.stream.frame_count()) != size_t(frame_count))
+      return "correctives.stream: " + std::to_string(c.stream.frame_count()) + " frames, expected frame_count " +
+             std::to_string(frame_count);
+    if (size_t(c.stream.vertex_count()) != cv)
+      return "correctives.stream: " + std::to_string(c.stream.vertex_count()) + " vertices, expected " +
+             std::to_string(cv) + " (correctives.vertices)";
+    return "";
+  }
+  if (c.raw.size() != size_t(frame_count) * cv * 3)
+    return "correctives.raw: expected frame_count x #C x 3 = " + std::to_string(size_t(frame_count) * cv * 3) +
+           " floats, got " + std::to_string(c.raw.size());
+  size_t bad = 0;
+  if (!all_finite(c.raw, &bad)) return "correctives.raw[" + std::to_string(bad) + "]: expected a finite delta";
+  return "";
+}
+
+std::string validate_node(const NodeData& node, int frame_count) {
+  if (node.name.empty()) return "name: expected a non-empty node name";
+  if (node.positions.empty() || node.positions.size() % 3 != 0)
+    return "positions: expected #V x 3 floats with #V >= 1, got " + std::to_string(node.positions.size());
+  const size_t vertex_count = node.positions.size() / 3;
+  if (vertex_count > (std::numeric_limits<uint32_t>::max() - 3) / 3)
+    return "positions: " + std::to_string(vertex_count) + " vertices, expected fewer than 2^30";
+  size_t bad = 0;
+  if (!all_finite(node.positions, &bad)) return "positions[" + std::to_string(bad) + "]: expected a finite position";
+  if (node.triangles.size() % 3 != 0)
+    return "triangles: expected #F x 3 indices, got " + std::to_string(node.triangles.size());
+  for (size_t i = 0; i < node.triangles.size(); ++i)
+    if (node.triangles[i] >= vertex_count)
+      return "triangles[" + std::to_string(i) + "]: " + std::to_string(node.triangles[i]) + " >= vertex count " +
+             std::to_string(vertex_count);
+  std::string problem = validate_targets(node.targets, vertex_count);
+  if (problem.empty()) problem = validate_track(node.weights, node.targets.count());
+  if (problem.empty()) problem = validate_correctives(node.correctives, vertex_count, frame_count);
+  return problem;
+}
+
+void cross_add(const float* p0, const float* p1, const float* p2, float* sum) {
+  const float e1[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
+  const float e2[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
+  sum[0] += e1[1] * e2[2] - e1[2] * e2[1];
+  sum[1] += e1[2] * e2[0] - e1[0] * e2[2];
+  sum[2] += e1[0] * e2[1] - e1[1] * e2[0];
+}
+
+NodeLayout derive_layout(const NodeData& node) {
+  NodeLayout layout;
+  const MorphTargets& t = node.targets;
+  const size_t vertex_count = node.positions.size() / 3;
+  std::vector<char> moving(vertex_count, 0);
+  layout.run_offsets.push_back(0);
+  for (size_t k = 0; k < t.count(); ++k) {
+    for (uint32_t e = t.offsets[k]; e < t.offsets[k + 1];) {
+      // One run: entries e .. end with gaps of at most kMaxRunGapVertices vertices.
+      uint32_t end = e + 1;
+      while (end < t.offsets[k + 1] && t.vertices[end] - t.vertices[end - 1] <= kMaxRunGapVertices + 1) ++end;
+      const uint32_t first = t.vertices[e], last = t.vertices[end - 1];
+      NodeLayout::Run run{3 * first, 3 * (last - first + 1), uint32_t(layout.run_deltas.size())};
+      layout.run_deltas.resize(layout.run_deltas.size() + run.float_count, 0.0f);
+      for (uint32_t i = e; i < end; ++i) {
+        std::copy_n(&t.deltas[3 * size_t(i)], 3, &layout.run_deltas[run.delta_offset + 3 * (t.vertices[i] - first)]);
+        if (t.deltas[3 * size_t(i)] != 0 || t.deltas[3 * size_t(i) + 1] != 0 || t.deltas[3 * size_t(i) + 2] != 0)
+          moving[t.vertices[i]] = 1;
+      }
+      layout.runs.push_back(run);
+      e = end;
+    }
+    layout.run_offsets.push_back(uint32_t(layout.runs.size()));
+  }
+  for (uint32_t v : node.correctives.vertices) moving[v] = 1;
+
+  // Neutral normals, and the split of the triangles into moving and static ones.
+  std::vector<float> sums(vertex_count * 3, 0.0f), static_sums(vertex_count * 3, 0.0f);
+  std::vector<char> normal_changes(vertex_count, 0);
+  const float* p = node.positions.data();
+  for (size_t f = 0; f + 2 < node.triangles.size(); f += 3) {
+    const uint32_t a = node.triangles[f], b = node.triangles[f + 1], c = node.triangles[f + 2];
+    float n[3] = {0, 0, 0};
+    cross_add(p + 3 * a, p + 3 * b, p + 3 * c, n);
+    const bool moves = moving[a] || moving[b] || moving[c];
+    for (uint32_t v : {a, b, c}) {
+      for (int i = 0; i < 3; ++i) (moves ? sums : static_sums)[3 * v + i] += n[i];
+      if (moves) normal_changes[v] = 1;
+    }
+    if (moves) layout.moving_triangles.insert(layout.moving_triangles.end(), {a, b, c});
+  }
+  layout.neutral_normals.resize(vertex_count * 3);
+  std::vector<uint32_t> normal_index(vertex_count, 0);
+  for (size_t v = 0; v < vertex_count; ++v) {
+    float s[3];
+    for (int i = 0; i < 3; ++i) s[i] = sums[3 * v + i] + static_sums[3 * v + i];
+    const float length2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
+    const float inverse = length2 > 0 ? 1.0f / std::sqrt(length2) : 0.0f;
+    for (int i = 0; i < 3; ++i) layout.neutral_normals[3 * v + i] = length2 > 0 ? s[i] * inverse : (i == 2 ? 1.0f : 0.0f);
+    if (normal_changes[v]) {
+      normal_index[v] = uint32_t(layout.normal_vertices.size());
+      layout.normal_vertices.push_back(uint32_t(v));
+      layout.normal_static_sums.insert(layout.normal_static_sums.end(), &static_sums[3 * v], &static_sums[3 * v] + 3);
+    }
+  }
+  // Each changing normal's moving triangles (CSR, in triangle order).
+  const size_t normal_count = layout.normal_vertices.size();
+  layout.normal_face_offsets.assign(normal_count + 1, 0);
+  for (uint32_t v : layout.moving_triangles) ++layout.normal_face_offsets[normal_index[v] + 1];
+  for (size_t i = 0; i < normal_count; ++i) layout.normal_face_offsets[i + 1] += layout.normal_face_offsets[i];
+  layout.normal_faces.resize(layout.moving_triangles.size());
+  std::vector<uint32_t> fill(layout.normal_face_offsets.begin(), layout.normal_face_offsets.end() - 1);
+  for (size_t c = 0; c < layout.moving_triangles.size(); ++c)
+    layout.normal_faces[fill[normal_index[layout.moving_triangles[c]]]++] = uint32_t(c / 3);
+  return layout;
+}
+
+}  // namespace
+
+const char* interpolation_name(Interpolation interpolation) {
+  switch (interpolation) {
+    case Interpolation::kStep:
+      return "STEP";
+    case Interpolation::kLinear:
+      return "LINEAR";
+    case Interpolation::kCubicSpline:
+      return "CUBICSPLINE";
+  }
+  return "?";
+}
+
+MorphTargets sparse_morph_targets(std::vector<std::string> names, const std::vector<std::vector<float>>& dense) {
+  MorphTargets t;
+  t.names = std::move(names);
+  t.offsets.push_back(0);
+  for (const std::vector<float>& d : dense) {
+    for (size_t v = 0; 3 * v + 2 < d.size(); ++v)
+      if (d[3 * v] != 0 || d[3 * v + 1] != 0 || d[3 * v + 2] != 0) {
+        t.vertices.push_back(uint32_t(v));
+        t.deltas.insert(t.deltas.end(), {d[3 * v], d[3 * v + 1], d[3 * v + 2]});
+      }
+    t.offsets.push_back(uint32_t(t.vertices.size()));
+  }
+  return t;
+}
+
+int ClipNode::find_target(const std::string& name) const {
+  const auto& names = data_.targets.names;
+  for (size_t k = 0; k < names.size(); ++k)
+    if (names[k] == name) return int(k);
+  return -1;
+}
+
+std::string validate_clip_data(const ClipData& data) {
+  if (!std::isfinite(data.fps) || !(data.fps > 0)) return "fps: expected a finite rate > 0";
+  if (data.frame_count < 1) return "frame_count: expected at least 1 sample, got " + std::to_string(data.frame_count);
+  if (data.start_frame < data.time_origin_frame)
+    return "start_frame: " + std::to_string(data.start_frame) + ", expected >= time_origin_frame " +
+           std::to_string(data.time_origin_frame);
+  if (data.nodes.empty()) return "nodes: expected at least one node";
+  std::set<std::string> names;
+  for (size_t n = 0; n < data.nodes.size(); ++n) {
+    const NodeData& node = data.nodes[n];
+    const std::string problem = validate_node(node, data.frame_count);
+    if (!problem.empty()) return node_prefix(n, node) + problem;
+    if (!names.insert(node.name).second) return node_prefix(n, node) + "name: appears twice in the clip";
+  }
+  return "";
+}
+
+std::shared_ptr<const Clip> Clip::create(ClipData data, std::string* error) {
+  const std::string problem = validate_clip_data(data);
+  if (!problem.empty()) {
+    if (error) *error = problem;
+    return nullptr;
+  }
+  std::shared_ptr<Clip> clip(new Clip());
+  clip->fps_ = data.fps;
+  clip->time_origin_frame_ = data.time_origin_frame;
+  clip->start_frame_ = data.start_frame;
+  clip->frame_count_ = data.frame_count;
+  clip->nodes_.resize(data.nodes.size());
+  for (size_t n = 0; n < data.nodes.size(); ++n) {
+    clip->nodes_[n].layout_ = derive_layout(data.nodes[n]);
+    clip->nodes_[n].data_ = std::move(data.nodes[n]);
+  }
+  return clip;
+}
+
+double Clip::sample_at(double time_s) const {
+  const double s = time_s * fps_ + double(time_origin_frame_ - start_frame_);
+  if (!(s > 0)) return 0.0;  // also NaN
+  return std::min(s, double(frame_count_ - 1));
+}
+
+int Clip::find_node(const std::string& name) const {
+  for (size_t n = 0; n < nodes_.size(); ++n)
+    if (nodes_[n].name() == name) return int(n);
+  return -1;
+}
+
+std::vector<std::string> Clip::node_names() const {
+  std::vector<std::string> names;
+  for (const ClipNode& node : nodes_) names.push_back(node.name());
+  return names;
+}
+
+}  // namespace oris::runtime

@@ -1,0 +1,32 @@
+// Decoding a node's exact correctives (#C x 3 deltas, metres) at a sample position.
+//
+// Between two samples the job blends the two neighbouring frames linearly,
+//   c = (1 - a) d_k + a d_{k+1},  k = floor(sample), a = sample - k,
+// because the clip's weights are LINEAR between the same samples: the corrective follows the weights,
+// and a game drawing faster than the clip's fps sees no step at each sample. On a whole sample (a = 0)
+// only d_k is decoded, so a whole-frame request costs one decode and a fractional one two (the Player
+// keeps the last two decoded frames, so steady playback decodes about one frame per clip frame).
+// No allocation; safe to run concurrently on one clip with separate outputs.
+#pragma once
+
+#include "oris/runtime/clip.h"
+#include "oris/runtime/span.h"
+
+namespace oris::runtime {
+
+// Frame `frame`'s #C x 3 deltas into out (raw: copied; stream: decoded). False when out of range or the
+// node has no correctives.
+bool decode_corrective_frame(const NodeCorrectives& correctives, int frame, float* out);
+
+struct DecodeCorrectivesJob {
+  const ClipNode* node = nullptr;  // a node with correctives
+  int frame_count = 0;             // the clip's frame_count
+  double sample = 0;               // fractional sample, Clip::sample_at(time); clamped to [0, frame_count - 1]
+  Span<float> output;              // #C x 3
+  Span<float> scratch;             // #C x 3 for the second frame; may be empty when sample is whole
+
+  bool Validate() const;
+  bool Run() const;  // false (output untouched or partial) when invalid
+};
+
+}  // namespace oris::runtime
