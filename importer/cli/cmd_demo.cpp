@@ -48,6 +48,13 @@ int run_demo(int argc, char** argv) {
   const std::string report = (out / "solve-report.json").string();
   const std::string metrics = (out / "metrics.json").string();
   const std::string plot = (out / "error-per-frame.png").string();
+  const std::string baked = (out / "baked.pc2").string();
+  const std::string baked_portable = (out / "baked-portable.pc2").string();
+  const std::string bake_metrics = (out / "bake-vs-solve.json").string();
+  const std::string portable_metrics = (out / "portable-vs-solve.json").string();
+  const std::string creature = (out / "creature.glb").string();
+  const std::string creature_rig = (out / "creature.rig.json").string();
+  const std::string creature_front = (out / "creature-front.png").string();
 
   if (int rc = run_step("build the procedural face rig", run_rig_procedural, {"procedural", "--out", glb})) return rc;
   if (int rc = run_step("annotate it", run_rig_annotate, {"annotate", glb, "--preset", "procedural", "--out", rig}))
@@ -70,6 +77,26 @@ int run_demo(int argc, char** argv) {
                         {"eval", "--rig", rig, "--truth", capture + "/truth.pc2", "--solved", solved, "--out", metrics,
                          "--plot", plot}))
     return rc;
+  if (int rc = run_step("what the clip holds", run_inspect, {"inspect", clip})) return rc;
+  if (int rc = run_step("bake the clip: blendshapes + exact (decoded) correctives", run_bake,
+                        {"bake", clip, "--node", "actor", "--pc2", baked}))
+    return rc;
+  if (int rc = run_step("the baked clip against the uncompressed solve (goal: max 0.1 mm)", run_eval,
+                        {"eval", "--rig", rig, "--truth", solved, "--solved", baked, "--out", bake_metrics}))
+    return rc;
+  if (int rc = run_step("bake what a glTF viewer shows: morph targets only, portable correctives", run_bake,
+                        {"bake", clip, "--node", "actor", "--pc2", baked_portable, "--portable"}))
+    return rc;
+  if (int rc = run_step("the viewer's version against the solve (goal: max 0.5 mm)", run_eval,
+                        {"eval", "--rig", rig, "--truth", solved, "--solved", baked_portable, "--out", portable_metrics}))
+    return rc;
+  if (int rc = run_step("sculpt a wide-mouthed creature and deformation-transfer every shape onto it", run_rig_creature,
+                        {"creature", glb, "--preset", "wide-mouth", "--out", creature, "--rig-description", rig,
+                         "--out-rig-description", creature_rig}))
+    return rc;
+  if (int rc = run_step("render the creature", run_rig_preview,
+                        {"preview", creature_rig, "--out", creature_front, "--view", "front"}))
+    return rc;
 
   std::printf("\nDone. In %s:\n", out.string().c_str());
   std::printf("  %-34s the procedural face rig (glTF 2.0, morph targets)\n", "procedural.glb");
@@ -84,8 +111,12 @@ int run_demo(int argc, char** argv) {
   std::printf("  %-34s every solved frame's mesh (metres)\n", "solved.pc2");
   std::printf("  %-34s per-frame residuals, contour choices, ms per stage\n", "solve-report.json");
   std::printf("  %-34s vertex error per region in mm, and its plot per frame\n", "metrics.json, error-per-frame.png");
-  std::printf("\nNot built yet: compressed correctives and `oris inspect` (issue 5), runtime playback (issue 6),\n"
-              "retargeting (issue 7), viewer (issue 8).\n");
+  std::printf("  %-34s the clip baked (exact correctives) and as a glTF viewer plays it\n", "baked.pc2, baked-portable.pc2");
+  std::printf("  %-34s both against the uncompressed solve, mm\n", "bake-vs-solve.json, portable-vs-solve.json");
+  std::printf("  %-34s the wide-mouth creature rig (same topology) and its description\n", "creature.glb, .rig.json");
+  std::printf("  %-34s the creature, front view\n", "creature-front.png");
+  std::printf("\nNot built yet: the runtime's C API, GPU path and CMake package (issue 6), `oris retarget` and\n"
+              "the lip-sync deformer (issue 7), the viewer (issue 8).\n");
   return 0;
 }
 
