@@ -11,3 +11,11 @@ file(GLOB ORIS_GLTF_SOURCES CONFIGURE_DEPENDS gltf/src/*.cpp)
 add_library(oris_gltf STATIC ${ORIS_GLTF_SOURCES})
 target_include_directories(oris_gltf PUBLIC gltf/include)
 target_link_libraries(oris_gltf PUBLIC oris_runtime PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+
+# oris_runtime_gltf: loads a clip .glb into the runtime's playback data (oris_gltf's checked reader).
+file(GLOB ORIS_RUNTIME_GLTF_SOURCES CONFIGURE_DEPENDS loader/src/*.cpp)
+if(ORIS_RUNTIME_GLTF_SOURCES)
+  add_library(oris_runtime_gltf STATIC ${ORIS_RUNTIME_GLTF_SOURCES})
+  target_include_directories(oris_runtime_gltf PUBLIC loader/include)
+  target_link_libraries(oris_runtime_gltf PUBLIC oris_runtime PRIVATE oris_gltf)
+endif()

@@ -1,0 +1,23 @@
+// oris_runtime_gltf: a performance clip .glb (runtime/gltf/include/oris/gltf/clip.h) loaded into the
+// runtime's immutable playback data (sdk/include/oris/runtime/clip.h). Every node of the clip that the
+// animation "performance" drives ("actor", and "creature" once retargeting writes one) becomes a
+// runtime node: its neutral, triangles, the rig's shapes as sparse morph targets, its weight track
+// (STEP, LINEAR or CUBICSPLINE) and its exact correctives (codec "pca_residual" or "raw"); the
+// portable corrective targets are left out (the exact stream replaces them).
+//
+// Bad or hostile bytes never crash: every error is a std::runtime_error (oris::gltf::GltfError)
+// whose message names the file and the glTF field.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "oris/runtime/clip.h"
+
+namespace oris::loader {
+
+std::shared_ptr<const oris::runtime::Clip> load_clip(const std::string& path);
+std::shared_ptr<const oris::runtime::Clip> load_clip_from_memory(const std::string& bytes,
+                                                                 const std::string& path_for_errors);
+
+}  // namespace oris::loader
