@@ -16,7 +16,7 @@ target_include_directories(oris_cli_args PUBLIC cli)
 file(GLOB ORIS_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 list(REMOVE_ITEM ORIS_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/arg_parser.cpp)
 add_executable(oris ${ORIS_CLI_SOURCES})
-target_link_libraries(oris PRIVATE oris_cli_args oris_importer oris_render oris_gltf nlohmann_json::nlohmann_json)
+target_link_libraries(oris PRIVATE oris_cli_args oris_importer oris_render oris_gltf oris_runtime_gltf nlohmann_json::nlohmann_json)
 target_compile_definitions(oris PRIVATE ORIS_VERSION="${PROJECT_VERSION}")
 
 # oris_synth: synthetic captures with ground truth, rendered through virtual helmet cameras.

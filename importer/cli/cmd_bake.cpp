@@ -1,14 +1,19 @@
-// `oris bake CLIP.glb --node actor --pc2 OUT.pc2 [--no-correctives] [--portable]`: every frame of a
-// performance clip as a mesh, written as a PC2 in metres with start_frame = the clip's first frame:
-//   default            neutral + sum_k w_k shape_k + the exact corrective (ORIS_corrective_deltas, raw or
-//                      decoded from the pca_residual stream by the runtime's CorrectiveStream);
-//   --no-correctives   the blendshapes only;
+// `oris bake CLIP.glb --node actor --pc2 OUT.pc2 [--no-correctives] [--overrides O.json] [--portable]`:
+// every frame of a performance clip as a mesh, written as a PC2 in metres with start_frame = the clip's
+// first frame:
+//   default            the clip played through the runtime library (oris_runtime_gltf's load_clip and a
+//                      runtime::Player at each sample's time): neutral + sum_k w_k shape_k + the exact
+//                      corrective (raw, or decoded from the pca_residual stream), in float32 as a game
+//                      evaluates it;
+//   --no-correctives   the blendshapes only (the Player with its correctives off);
+//   --overrides O.json animator overrides (spec/formats.md), read by the importer's reader, compiled by
+//                      the runtime for the node (an unknown target or node is an error naming it) and
+//                      applied by the Player, corrective_amount included;
 //   --portable         every glTF morph target with its animated weight (the rig's shapes and the
 //                      portable corrective targets): what a viewer that knows no oris extension shows.
-// Sums are in double, rounded to float32 once per vertex. `--overrides` (animator weight overrides) is
-// applied by the runtime's playback (issue 6), which is not built yet: it is refused, not ignored.
+//                      Not a runtime path: summed here in double, rounded to float32 once per vertex.
 #include <cstdio>
-#include <optional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,20 +21,24 @@
 #include "commands.h"
 #include "oris/gltf/clip.h"
 #include "oris/importer/input_error.h"
+#include "oris/importer/overrides_io.h"
 #include "oris/importer/point_cache_io.h"
+#include "oris/loader/load_clip.h"
+#include "oris/runtime/player.h"
 
 namespace oris::cli {
 
 namespace {
 
+std::string creature_note(const std::string& node) {
+  return node == "creature" ? " (a creature node comes from `oris retarget`, issue 7, not built yet)" : "";
+}
+
 gltf::Clip read_clip_node(const std::string& path, const std::string& node) {
   try {
     return gltf::read_clip(path, node);
   } catch (const gltf::GltfError& e) {
-    std::string expected = e.expected();
-    if (node == "creature" && e.field() == "nodes")
-      expected += " (a creature node comes from `oris retarget`, issue 7, not built yet)";
-    throw InputError(e.file(), e.field() == "nodes" ? "--node " + node : e.field(), expected);
+    throw InputError(e.file(), e.field() == "nodes" ? "--node " + node : e.field(), e.expected() + creature_note(node));
   }
 }
 
@@ -39,80 +48,116 @@ void add_weighted(std::vector<double>& positions, double weight, const std::vect
   for (size_t i = 0; i < positions.size(); ++i) positions[i] += weight * static_cast<double>(delta[i]);
 }
 
-}  // namespace
-
-int run_bake(int argc, char** argv) {
-  ArgParser args("oris bake",
-                 "Every frame of a performance clip as a mesh (PC2, metres): neutral + weighted blendshapes + the "
-                 "exact corrective (decoded as the runtime decodes it), or what a plain glTF viewer shows.");
-  args.positional("clip", "CLIP.glb, written by `oris solve` or `oris merge`");
-  args.option("node", "actor|creature", "the clip's node to bake", true);
-  args.option("pc2", "OUT.pc2", "the point cache to write (start_frame = the clip's first frame)", true);
-  args.flag("no-correctives", "the blendshapes only, without the corrective");
-  args.flag("portable", "only the glTF morph targets: the rig's shapes and the portable corrective targets with "
-                        "their animated weights (what a viewer without the ORIS_corrective_deltas extension shows)");
-  args.option("overrides", "O.json", "animator weight overrides: applied by the runtime library (issue 6), not "
-                                     "built yet; refused");
-  args.flag("quiet", "no summary");
-  if (!args.parse(argc, argv)) return 0;
-  if (args.has("overrides"))
-    throw UsageError("oris bake: --overrides is not built yet: animator overrides are applied by the runtime "
-                     "library's playback (issue 6), which does not exist yet; bake without them");
-  const bool portable = args.has("portable"), no_correctives = args.has("no-correctives");
-  if (portable && no_correctives)
-    throw UsageError("oris bake: --portable and --no-correctives exclude each other (--portable plays the "
-                     "portable corrective targets)");
-  const std::string path = args.get("clip"), node = args.get("node"), out_path = args.get("pc2");
-
+// --portable: the glTF morph targets summed as a viewer does (not the runtime).
+void bake_portable(const std::string& path, const std::string& node, const std::string& out_path, bool quiet) {
   const gltf::Clip clip = read_clip_node(path, node);
   const gltf::GltfMesh& mesh = clip.mesh;
   const size_t vertices = mesh.vertex_count(), shapes = mesh.target_count();
   const auto frames = static_cast<size_t>(clip.frame_count);
   if (clip.weights.size() != frames * shapes)
     throw InputError(path, "animations.performance", "frame_count x #targets weights");
-
-  const bool exact = !portable && !no_correctives && clip.correctives.has_value();
-  std::optional<gltf::ClipCorrectiveDecoder> decoder;
-  if (exact) {
-    try {
-      decoder.emplace(clip);
-    } catch (const gltf::GltfError& e) {
-      throw InputError(path, e.field(), e.expected());
-    }
-  }
-  const gltf::ClipPortableCorrectives* portable_targets = portable && clip.portable ? &*clip.portable : nullptr;
-  const size_t portable_count = portable_targets ? portable_targets->target_deltas.size() : 0;
-  if (portable_targets && portable_targets->weights.size() != frames * portable_count)
+  const gltf::ClipPortableCorrectives* portable = clip.portable ? &*clip.portable : nullptr;
+  const size_t portable_count = portable ? portable->target_deltas.size() : 0;
+  if (portable && portable->weights.size() != frames * portable_count)
     throw InputError(path, "animations.performance", "frame_count x #targets weights for the portable targets");
 
   Pc2Writer pc2(out_path, static_cast<int>(vertices), clip.frame_count, static_cast<float>(clip.start_frame));
   std::vector<double> positions(vertices * 3);
-  std::vector<float> sample(vertices * 3), corrective(decoder ? decoder->vertex_count() * 3 : 0);
+  std::vector<float> sample(vertices * 3);
   for (size_t f = 0; f < frames; ++f) {
     positions.assign(mesh.positions.begin(), mesh.positions.end());
     for (size_t k = 0; k < shapes; ++k) add_weighted(positions, clip.weights[f * shapes + k], mesh.target_deltas[k]);
     for (size_t k = 0; k < portable_count; ++k)
-      add_weighted(positions, portable_targets->weights[f * portable_count + k], portable_targets->target_deltas[k]);
-    if (decoder) {
-      decoder->decode(static_cast<int>(f), corrective.data());
-      const std::vector<uint32_t>& index = clip.correctives->vertices;
-      for (size_t c = 0; c < index.size(); ++c)
-        for (size_t a = 0; a < 3; ++a) positions[size_t{index[c]} * 3 + a] += static_cast<double>(corrective[c * 3 + a]);
-    }
+      add_weighted(positions, portable->weights[f * portable_count + k], portable->target_deltas[k]);
     for (size_t i = 0; i < positions.size(); ++i) sample[i] = static_cast<float>(positions[i]);
+    pc2.add_sample(sample.data());
+  }
+  pc2.commit();
+  if (!quiet)
+    std::printf("%s: %zu frames from %d, %zu vertices, node %s: %s\n", out_path.c_str(), frames, clip.start_frame,
+                vertices, clip.node_name.c_str(),
+                portable ? "the glTF morph targets (shapes + portable correctives)"
+                         : "the glTF morph targets (the clip has no portable correctives)");
+}
+
+std::shared_ptr<const runtime::Clip> load_runtime_clip(const std::string& path) {
+  try {
+    return loader::load_clip(path);
+  } catch (const gltf::GltfError& e) {
+    throw InputError(e.file(), e.field(), e.expected());
+  }
+}
+
+}  // namespace
+
+int run_bake(int argc, char** argv) {
+  ArgParser args("oris bake",
+                 "Every frame of a performance clip as a mesh (PC2, metres), played through the runtime library: "
+                 "neutral + weighted blendshapes (after the animator overrides) + the exact corrective, or what a "
+                 "plain glTF viewer shows.");
+  args.positional("clip", "CLIP.glb, written by `oris solve` or `oris merge`");
+  args.option("node", "actor|creature", "the clip's node to bake", true);
+  args.option("pc2", "OUT.pc2", "the point cache to write (start_frame = the clip's first frame)", true);
+  args.flag("no-correctives", "the blendshapes only, without the corrective");
+  args.flag("portable", "only the glTF morph targets: the rig's shapes and the portable corrective targets with "
+                        "their animated weights (what a viewer without the ORIS_corrective_deltas extension shows)");
+  args.option("overrides", "O.json", "animator weight overrides (oris.overrides, spec/formats.md) applied by the "
+                                     "runtime's playback, corrective_amount included");
+  args.flag("quiet", "no summary");
+  if (!args.parse(argc, argv)) return 0;
+  const bool portable = args.has("portable"), no_correctives = args.has("no-correctives");
+  if (portable && no_correctives)
+    throw UsageError("oris bake: --portable and --no-correctives exclude each other (--portable plays the "
+                     "portable corrective targets)");
+  if (portable && args.has("overrides"))
+    throw UsageError("oris bake: --portable and --overrides exclude each other (--portable is what a plain glTF "
+                     "viewer shows; overrides are applied by the runtime's playback)");
+  const std::string path = args.get("clip"), node = args.get("node"), out_path = args.get("pc2");
+  if (portable) {
+    bake_portable(path, node, out_path, args.has("quiet"));
+    return 0;
+  }
+
+  const std::shared_ptr<const runtime::Clip> clip = load_runtime_clip(path);
+  const int node_index = clip->find_node(node);
+  if (node_index < 0) {
+    std::string names;
+    for (const std::string& n : clip->node_names()) names += (names.empty() ? "" : ", ") + n;
+    throw InputError(path, "--node " + node, "a node of the clip (it has " + names + ")" + creature_note(node));
+  }
+  runtime::Player player(clip, static_cast<size_t>(node_index));
+  player.set_correctives_enabled(!no_correctives);
+  if (args.has("overrides")) {
+    const std::string overrides_path = args.get("overrides");
+    const Overrides overrides = read_overrides(overrides_path);
+    std::string error;
+    if (!player.set_overrides(overrides, &error))  // runtime::compile_overrides for this node
+      throw InputError(overrides_path, "", "overrides that apply to " + path + " (" + error + ")");
+  }
+
+  const runtime::ClipNode& runtime_node = player.node();
+  const size_t vertices = runtime_node.vertex_count();
+  Pc2Writer pc2(out_path, static_cast<int>(vertices), clip->frame_count(), static_cast<float>(clip->start_frame()));
+  std::vector<float> sample(vertices * 3);
+  for (int i = 0; i < clip->frame_count(); ++i) {
+    const double time_s = (clip->start_frame() + i - clip->time_origin_frame()) / clip->fps();
+    if (!player.evaluate(time_s, runtime::StridedSpan<float>::packed(runtime::Span<float>(sample))))
+      throw InputError(path, "frame " + std::to_string(clip->start_frame() + i), "a frame the runtime can evaluate");
     pc2.add_sample(sample.data());
   }
   pc2.commit();
 
   if (!args.has("quiet")) {
-    const char* what = portable ? (portable_targets ? "the glTF morph targets (shapes + portable correctives)"
-                                                    : "the glTF morph targets (the clip has no portable correctives)")
-                       : no_correctives ? "blendshapes only"
-                       : exact          ? "blendshapes + exact correctives"
-                                        : "blendshapes (the clip has no correctives)";
-    std::printf("%s: %zu frames from %d, %zu vertices, node %s: %s%s%s\n", out_path.c_str(), frames, clip.start_frame,
-                vertices, clip.node_name.c_str(), what, exact ? ", codec " : "",
-                exact ? clip.correctives->codec.c_str() : "");
+    const runtime::NodeCorrectives& c = runtime_node.correctives();
+    const bool exact = !no_correctives && c.present() && player.overrides().corrective_amount != 0;
+    const char* what = no_correctives ? "blendshapes only"
+                       : exact        ? "blendshapes + exact correctives"
+                       : c.present()  ? "blendshapes (corrective_amount 0)"
+                                      : "blendshapes (the clip has no correctives)";
+    std::printf("%s: %d frames from %d, %zu vertices, node %s: %s%s%s, %zu overrides\n", out_path.c_str(),
+                clip->frame_count(), clip->start_frame(), vertices, runtime_node.name().c_str(), what,
+                exact ? ", codec " : "", exact ? (c.raw.empty() ? "pca_residual" : "raw") : "",
+                player.overrides().overrides.size());
   }
   return 0;
 }
