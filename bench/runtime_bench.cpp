@@ -2,8 +2,11 @@
 // normals, one thread, through oris::runtime::Player into caller buffers.
 //   BM_Runtime_EvaluateFrame/procedural: the procedural face (importer), synthetic weights (every
 //     target non-zero in every frame: the worst case), 3 override layers, a synthetic exact corrective
-//     stream (build_corrective_stream, rank 48: 16 int16 + 32 int8 columns, ~2% of the corrective
-//     vertices with a residual entry per frame) on the rig's corrective vertices; whole frames, so
+//     stream (build_corrective_stream, rank 48, all int8 columns: what importer/src/corrective_encoder.cpp
+//     picks on the real ICT clips is rank 32 (ict-facecap) to 48 (ict-facecap-long) with no int16
+//     column, so rank 48 is the real worst case; ~2% of the corrective vertices with a residual entry
+//     per frame; ORIS_BENCH_INT16_COLUMNS=16 gives the older 16 int16 + 32 int8 stream) on the rig's
+//     corrective vertices; whole frames, so
 //     each iteration decodes one corrective frame (the next sample: the two-frame cache never hits).
 //   .../procedural_between: the same at half frames stepping one frame: each iteration blends two
 //     frames, one of them cached (steady playback); BM_Runtime_DecodeCorrectiveFrame is one decode,
@@ -21,6 +24,7 @@
 // "CPU" column), so a shared machine inflates them less than wall time.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -46,7 +50,16 @@ using namespace oris::runtime;
 
 constexpr int kFrames = 120;
 constexpr double kFps = 30;
-constexpr uint32_t kRank = 48, kInt16Columns = 16;
+constexpr uint32_t kRank = 48;
+
+// int16 columns of the synthetic stream: 0 (the encoder's choice on real clips) unless
+// ORIS_BENCH_INT16_COLUMNS says otherwise (at most kRank).
+uint32_t int16_columns() {
+  const char* text = std::getenv("ORIS_BENCH_INT16_COLUMNS");
+  if (!text) return 0;
+  const long columns = std::strtol(text, nullptr, 10);
+  return columns < 0 ? 0 : uint32_t(std::min<long>(columns, long(kRank)));
+}
 
 struct Case {
   std::shared_ptr<const Clip> clip;
@@ -75,12 +88,13 @@ oris::CorrectiveStream synthetic_stream(uint32_t vertices) {
   std::mt19937 rng(11);
   std::uniform_int_distribution<int> i16(-32767, 32767), i8(-127, 127), q(-2, 2), pick(0, int(vertices) - 1);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  const uint32_t int16_count = int16_columns();
   const size_t floats = 3 * size_t(vertices);
   std::vector<float> mean(floats), scale(kRank), coefficients(size_t(kFrames) * kRank);
   for (float& m : mean) m = 0.0005f * unit(rng);
-  for (uint32_t k = 0; k < kRank; ++k) scale[k] = (k < kInt16Columns ? 0.001f / 32767 : 0.0002f / 127) / float(k + 1);
-  std::vector<int16_t> basis16(kInt16Columns * floats);
-  std::vector<int8_t> basis8((kRank - kInt16Columns) * floats);
+  for (uint32_t k = 0; k < kRank; ++k) scale[k] = (k < int16_count ? 0.001f / 32767 : 0.0002f / 127) / float(k + 1);
+  std::vector<int16_t> basis16(int16_count * floats);
+  std::vector<int8_t> basis8((kRank - int16_count) * floats);
   for (int16_t& b : basis16) b = int16_t(i16(rng));
   for (int8_t& b : basis8) b = int8_t(i8(rng));
   for (float& c : coefficients) c = unit(rng);
@@ -92,7 +106,7 @@ oris::CorrectiveStream synthetic_stream(uint32_t vertices) {
     oris::append_frame_residual(rounded, residual);
     offsets.push_back(uint32_t(residual.size()));
   }
-  const std::string bytes = oris::build_corrective_stream(kFrames, vertices, kInt16Columns, 2e-5f, mean, scale, basis16,
+  const std::string bytes = oris::build_corrective_stream(kFrames, vertices, int16_count, 2e-5f, mean, scale, basis16,
                                                           basis8, coefficients, offsets, residual);
   oris::CorrectiveStream stream;
   std::string error;

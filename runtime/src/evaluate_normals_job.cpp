@@ -3,6 +3,9 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
+
+#include "simd_dispatch.h"
 
 namespace oris::runtime {
 
@@ -11,7 +14,7 @@ namespace {
 // (p1 - p0) x (p2 - p0) of each moving triangle into faces (#D x 3). `Positions` maps a vertex to its
 // first float.
 template <class Positions>
-void face_normals(const uint32_t* tri, size_t triangles, const Positions& position, float* faces) {
+ORIS_ALWAYS_INLINE void face_normals(const uint32_t* tri, size_t triangles, const Positions& position, float* faces) {
   for (size_t f = 0; f < triangles; ++f, tri += 3, faces += 3) {
     const float* p0 = position(tri[0]);
     const float* p1 = position(tri[1]);
@@ -24,18 +27,92 @@ void face_normals(const uint32_t* tri, size_t triangles, const Positions& positi
   }
 }
 
-void normalize_into(float x, float y, float z, float* n) {
-  const float length2 = x * x + y * y + z * z;
-  if (length2 > 0 && std::isfinite(length2)) {
-    const float inverse = 1.0f / std::sqrt(length2);
-    n[0] = x * inverse;
-    n[1] = y * inverse;
-    n[2] = z * inverse;
-  } else {
-    n[0] = 0;
-    n[1] = 0;
-    n[2] = 1;
+// face_normals compiled for AVX2 + FMA and for the baseline target (simd_dispatch.h); packed and strided
+// positions take the same build, so they give the same bits.
+template <class Positions>
+ORIS_TARGET_AVX2_FMA ORIS_NOINLINE void face_normals_avx2(const uint32_t* tri, size_t triangles,
+                                                          const Positions& position, float* faces) {
+  face_normals(tri, triangles, position, faces);
+}
+
+template <class Positions>
+ORIS_NOINLINE void face_normals_baseline(const uint32_t* tri, size_t triangles, const Positions& position,
+                                         float* faces) {
+  face_normals(tri, triangles, position, faces);
+}
+
+template <class Positions>
+void face_normals_best(const uint32_t* tri, size_t triangles, const Positions& position, float* faces) {
+  if (detail::cpu_has_avx2_fma())
+    face_normals_avx2(tri, triangles, position, faces);
+  else
+    face_normals_baseline(tri, triangles, position, faces);
+}
+
+// Vertex normals processed this many at a time: the gathers into small arrays first, then one
+// branch-free normalization loop over them (it vectorizes: sqrt and divide in SIMD lanes).
+constexpr size_t kNormalBlock = 16;
+
+// For each NodeLayout::normal_vertices vertex: its static sum plus its moving triangles' face normals
+// (faces, #D x 3), normalized (0, 0, 1 where the sum is zero or not finite) into normal_of(vertex).
+template <class NormalOf>
+ORIS_ALWAYS_INLINE void vertex_normals(const NodeLayout& layout, const float* faces, const NormalOf& normal_of) {
+  const float* static_sums = layout.normal_static_sums.data();
+  const uint32_t* offsets = layout.normal_face_offsets.data();
+  const uint32_t* incident = layout.normal_faces.data();
+  const uint32_t* vertices = layout.normal_vertices.data();
+  const size_t count = layout.normal_vertices.size();
+  float x[kNormalBlock] = {}, y[kNormalBlock] = {}, z[kNormalBlock] = {};
+  for (size_t i0 = 0; i0 < count; i0 += kNormalBlock) {
+    const size_t block = count - i0 < kNormalBlock ? count - i0 : kNormalBlock;
+    for (size_t b = 0; b < block; ++b) {
+      const size_t i = i0 + b;
+      float sx = static_sums[3 * i], sy = static_sums[3 * i + 1], sz = static_sums[3 * i + 2];
+      for (uint32_t e = offsets[i]; e < offsets[i + 1]; ++e) {
+        const float* f = faces + 3 * size_t(incident[e]);
+        sx += f[0];
+        sy += f[1];
+        sz += f[2];
+      }
+      x[b] = sx;
+      y[b] = sy;
+      z[b] = sz;
+    }
+    for (size_t b = 0; b < kNormalBlock; ++b) {  // whole blocks: lanes past `block` are ignored below
+      const float length2 = x[b] * x[b] + y[b] * y[b] + z[b] * z[b];
+      const bool usable = (length2 > 0) & (length2 <= std::numeric_limits<float>::max());  // false: NaN, inf
+      const float inverse = 1.0f / std::sqrt(usable ? length2 : 1.0f);
+      const float nx = x[b] * inverse, ny = y[b] * inverse, nz = z[b] * inverse;  // computed, then selected
+      x[b] = usable ? nx : 0.0f;
+      y[b] = usable ? ny : 0.0f;
+      z[b] = usable ? nz : 1.0f;
+    }
+    for (size_t b = 0; b < block; ++b) {
+      float* n = normal_of(vertices[i0 + b]);
+      n[0] = x[b];
+      n[1] = y[b];
+      n[2] = z[b];
+    }
   }
+}
+
+template <class NormalOf>
+ORIS_TARGET_AVX2_FMA ORIS_NOINLINE void vertex_normals_avx2(const NodeLayout& layout, const float* faces,
+                                                            const NormalOf& normal_of) {
+  vertex_normals(layout, faces, normal_of);
+}
+
+template <class NormalOf>
+ORIS_NOINLINE void vertex_normals_baseline(const NodeLayout& layout, const float* faces, const NormalOf& normal_of) {
+  vertex_normals(layout, faces, normal_of);
+}
+
+template <class NormalOf>
+void vertex_normals_best(const NodeLayout& layout, const float* faces, const NormalOf& normal_of) {
+  if (detail::cpu_has_avx2_fma())
+    vertex_normals_avx2(layout, faces, normal_of);
+  else
+    vertex_normals_baseline(layout, faces, normal_of);
 }
 
 }  // namespace
@@ -63,23 +140,18 @@ bool EvaluateNormalsJob::Run() const {
   float* faces = scratch.data();
   if (positions.is_packed(3)) {
     const float* p = positions.data();
-    face_normals(layout.moving_triangles.data(), triangles, [p](uint32_t v) { return p + 3 * size_t(v); }, faces);
+    face_normals_best(layout.moving_triangles.data(), triangles, [p](uint32_t v) { return p + 3 * size_t(v); },
+                      faces);
   } else {
-    face_normals(layout.moving_triangles.data(), triangles, [this](uint32_t v) { return positions[v]; }, faces);
+    face_normals_best(layout.moving_triangles.data(), triangles, [this](uint32_t v) { return positions[v]; },
+                      faces);
   }
 
-  const float* static_sums = layout.normal_static_sums.data();
-  const uint32_t* offsets = layout.normal_face_offsets.data();
-  const uint32_t* incident = layout.normal_faces.data();
-  for (size_t i = 0; i < layout.normal_vertices.size(); ++i) {
-    float x = static_sums[3 * i], y = static_sums[3 * i + 1], z = static_sums[3 * i + 2];
-    for (uint32_t e = offsets[i]; e < offsets[i + 1]; ++e) {
-      const float* f = faces + 3 * size_t(incident[e]);
-      x += f[0];
-      y += f[1];
-      z += f[2];
-    }
-    normalize_into(x, y, z, normals[layout.normal_vertices[i]]);
+  if (normals.is_packed(3)) {
+    float* n = normals.data();
+    vertex_normals_best(layout, faces, [n](uint32_t v) { return n + 3 * size_t(v); });
+  } else {
+    vertex_normals_best(layout, faces, [this](uint32_t v) { return normals[v]; });
   }
   return true;
 }

@@ -5,7 +5,41 @@
 #include <cmath>
 #include <cstring>
 
+#include "simd_dispatch.h"
+
 namespace oris::runtime {
+
+namespace {
+
+// acc (#V x 3) += sum over the targets with a non-zero weight of weight x its runs' deltas.
+ORIS_ALWAYS_INLINE void add_targets_body(const NodeLayout& layout, const float* weights, size_t target_count,
+                                         float* acc) {
+  const NodeLayout::Run* runs = layout.runs.data();
+  const float* run_deltas = layout.run_deltas.data();
+  for (size_t k = 0; k < target_count; ++k) {
+    const float w = weights[k];
+    if (w == 0.0f) continue;
+    for (uint32_t r = layout.run_offsets[k]; r < layout.run_offsets[k + 1]; ++r) {
+      float* __restrict p = acc + runs[r].first_float;
+      const float* __restrict d = run_deltas + runs[r].delta_offset;
+      const uint32_t n = runs[r].float_count;
+      for (uint32_t i = 0; i < n; ++i) p[i] += w * d[i];
+    }
+  }
+}
+
+// The same loop for AVX2 + FMA and for the baseline target (simd_dispatch.h).
+ORIS_TARGET_AVX2_FMA ORIS_NOINLINE void add_targets_avx2(const NodeLayout& layout, const float* weights,
+                                                         size_t target_count, float* acc) {
+  add_targets_body(layout, weights, target_count, acc);
+}
+
+ORIS_NOINLINE void add_targets_baseline(const NodeLayout& layout, const float* weights, size_t target_count,
+                                        float* acc) {
+  add_targets_body(layout, weights, target_count, acc);
+}
+
+}  // namespace
 
 bool EvaluatePositionsJob::Validate() const {
   if (!node || weights.size() != node->target_count() || (!weights.empty() && !weights.data())) return false;
@@ -26,19 +60,10 @@ bool EvaluatePositionsJob::Run() const {
   float* const acc = positions.is_packed(3) ? positions.data() : scratch.data();
   std::memcpy(acc, node->positions().data(), 3 * vertex_count * sizeof(float));
 
-  const NodeLayout& layout = node->layout();
-  const NodeLayout::Run* runs = layout.runs.data();
-  const float* run_deltas = layout.run_deltas.data();
-  for (size_t k = 0; k < weights.size(); ++k) {
-    const float w = weights[k];
-    if (w == 0.0f) continue;
-    for (uint32_t r = layout.run_offsets[k]; r < layout.run_offsets[k + 1]; ++r) {
-      float* __restrict p = acc + runs[r].first_float;
-      const float* __restrict d = run_deltas + runs[r].delta_offset;
-      const uint32_t n = runs[r].float_count;
-      for (uint32_t i = 0; i < n; ++i) p[i] += w * d[i];
-    }
-  }
+  if (detail::cpu_has_avx2_fma())
+    add_targets_avx2(node->layout(), weights.data(), weights.size(), acc);
+  else
+    add_targets_baseline(node->layout(), weights.data(), weights.size(), acc);
 
   if (!corrective0.empty() && corrective_amount != 0.0f) {
     const uint32_t* cv = node->correctives().vertices.data();

@@ -3,7 +3,9 @@
 //   c = (1 - corrective_blend) x corrective0 + corrective_blend x corrective1 on the #C corrective vertices
 // (decode_correctives_job.h: the two neighbouring frames; the blend is fused here so nothing is copied).
 // Targets whose weight is exactly 0 are skipped; the rest are multiply-adds over contiguous runs
-// (NodeLayout). Float arithmetic. No allocation; safe to run concurrently on one clip.
+// (NodeLayout). Float arithmetic; on x86 CPUs with AVX2 + FMA the target multiply-adds run in an AVX2
+// build picked at run time (fused multiply-add: the last bit can differ from other CPUs, never between
+// threads or calls of one process). No allocation; safe to run concurrently on one clip.
 #pragma once
 
 #include "oris/runtime/clip.h"
