@@ -59,9 +59,10 @@ WeightOverride parse_override(const JsonField& f) {
 }  // namespace
 
 void validate_overrides(const Overrides& overrides, const std::string& file) {
-  if (!std::isfinite(overrides.corrective_amount) || overrides.corrective_amount < 0.0)
+  if (!std::isfinite(overrides.corrective_amount) || overrides.corrective_amount < 0.0 ||
+      overrides.corrective_amount > 1.0)
     throw InputError(file, "corrective_amount",
-                     "expected a finite amount >= 0, got " + message_number(overrides.corrective_amount));
+                     "expected an amount in [0, 1], got " + message_number(overrides.corrective_amount));
   for (size_t l = 0; l < overrides.layers.size(); ++l) {
     const OverrideLayer& layer = overrides.layers[l];
     for (size_t i = 0; i < layer.overrides.size(); ++i) {
