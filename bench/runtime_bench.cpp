@@ -17,9 +17,9 @@
 //     (no sparsity, no skipped targets) and normals recomputed from every triangle.
 //   BM_Runtime_MemcpyBandwidth/...: memcpy of the bytes one frame must touch (half read, half written).
 // Counters of EvaluateFrame: MB_touched (the bytes a frame must read or write once: neutral, the
-// non-zero targets' deltas, the stream's mean and basis and one frame's coefficients and residual,
-// the corrective vertex list, positions out, the moving triangles, neutral and static normal sums,
-// normals out), copy_GBps (memcpy rate on buffers of that size, measured in the same run),
+// non-zero targets' deltas (NodeLayout's int16, int8 and float runs), the stream's mean and
+// basis and one frame's coefficients and residual, the corrective vertex list, positions out, the
+// moving triangles, neutral and static normal sums, normals out), copy_GBps (memcpy rate on buffers of that size, measured in the same run),
 // bound_us = MB_touched / copy rate, x_bound = time / bound_us; times are this thread's CPU time (the
 // "CPU" column), so a shared machine inflates them less than wall time.
 #include <benchmark/benchmark.h>
@@ -139,7 +139,9 @@ size_t touched_bytes(const Clip& clip) {
   const NodeLayout& l = n.layout();
   const oris::CorrectiveStream& s = n.correctives().stream;
   const size_t v = n.vertex_count(), c = n.corrective_vertex_count();
-  size_t bytes = 12 * v + l.run_deltas.size() * 4 + l.runs.size() * sizeof(NodeLayout::Run);  // every target active
+  size_t bytes = 12 * v + l.run_codes.size() * sizeof(int16_t) + l.run_codes8.size() +
+                 l.float_run_deltas.size() * sizeof(float) +
+                 (l.runs.size() + l.runs8.size() + l.float_runs.size()) * sizeof(NodeLayout::Run);  // every target active
   bytes += 12 * c + size_t(s.int16_columns()) * 6 * c + size_t(s.rank() - s.int16_columns()) * 3 * c + 4 * size_t(s.rank());
   bytes += s.residual_bytes() / size_t(s.frame_count()) + 4 * c;  // one frame's residual, the vertex list
   bytes += 12 * v;                                                  // positions out

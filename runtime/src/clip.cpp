@@ -13,7 +13,7 @@ namespace {
 
 // Gaps of at most this many unmoved vertices inside a target are filled with zero deltas, so a target
 // is a few long contiguous runs (a zero multiply-add costs less than starting a run).
-constexpr uint32_t kMaxRunGapVertices = 4;
+constexpr uint32_t kMaxRunGapVertices = 8;
 
 bool all_finite(const std::vector<float>& v, size_t* bad) {
   for (size_t i = 0; i < v.size(); ++i)
@@ -72,10 +72,12 @@ std::string validate_targets(const MorphTargets& t, size_t vertex_count) {
   if (t.offsets.back() != t.vertices.size())
     return "targets.offsets[" + std::to_string(t.names.size()) + "]: expected " + std::to_string(t.vertices.size()) +
            " (targets.vertices' size), got " + std::to_string(t.offsets.back());
-  // The run layout holds at most 3 (1 + kMaxRunGapVertices) floats per entry, indexed by uint32.
-  if (t.vertices.size() > std::numeric_limits<uint32_t>::max() / (3 * (1 + kMaxRunGapVertices)))
+  // The run layout holds at most 3 (1 + kMaxRunGapVertices) + kRunBlockFloats codes per entry (gaps and
+  // padding), indexed by uint32.
+  constexpr uint32_t kMaxCodesPerEntry = 3 * (1 + kMaxRunGapVertices) + NodeLayout::kRunBlockFloats;
+  if (t.vertices.size() > std::numeric_limits<uint32_t>::max() / kMaxCodesPerEntry)
     return "targets.vertices: " + std::to_string(t.vertices.size()) + " entries, expected fewer than " +
-           std::to_string(std::numeric_limits<uint32_t>::max() / (3 * (1 + kMaxRunGapVertices)));
+           std::to_string(std::numeric_limits<uint32_t>::max() / kMaxCodesPerEntry);
   if (t.deltas.size() != 3 * t.vertices.size())
     return "targets.deltas: expected 3 x " + std::to_string(t.vertices.size()) + " floats, got " +
            std::to_string(t.deltas.size());
@@ -145,29 +147,103 @@ void cross_add(const float* p0, const float* p1, const float* p2, float* sum) {
   sum[2] += e1[0] * e2[1] - e1[1] * e2[0];
 }
 
+// Largest |component| of entries [begin, end) of t's deltas, metres.
+float max_abs_delta(const MorphTargets& t, uint32_t begin, uint32_t end) {
+  float m = 0;
+  for (size_t j = 3 * size_t(begin); j < 3 * size_t(end); ++j) m = std::max(m, std::fabs(t.deltas[j]));
+  return m;
+}
+
+// d / scale rounded to the nearest integer code in [-limit, limit] (|d| <= limit x scale by
+// construction; clamped anyway).
+int quantize(float d, float scale, int limit = 32767) {
+  const long code = std::lround(double(d) / double(scale));
+  return int(std::max(-long(limit), std::min(long(limit), code)));
+}
+
+// Appends target k's runs (NodeLayout::Run: int16, int8 or float) to the layout and flags the vertices they move.
+void add_target_runs(const MorphTargets& t, size_t k, size_t vertex_count, NodeLayout& layout,
+                     std::vector<char>& moving) {
+  const uint32_t begin = t.offsets[k], end = t.offsets[k + 1];
+  const float target_max = max_abs_delta(t, begin, end);
+  const float quantized_max = std::min(target_max, NodeLayout::kMaxQuantizedDeltaM);
+  const float coarse = quantized_max / 32767.0f;
+  if (!(coarse >= std::numeric_limits<float>::min())) {  // all zero, or below 4e-34 m: left out whole
+    layout.target_max_error_m.push_back(target_max);
+    layout.target_negligible_weight.push_back(0.0f);
+    return;
+  }
+  layout.target_max_error_m.push_back(quantized_max / 65534.0f);
+  layout.target_negligible_weight.push_back(quantized_max / 65534.0f / target_max);
+  std::vector<uint32_t> kept;  // every entry that moves its vertex
+  for (uint32_t e = begin; e < end; ++e)
+    if (t.deltas[3 * size_t(e)] != 0 || t.deltas[3 * size_t(e) + 1] != 0 || t.deltas[3 * size_t(e) + 2] != 0)
+      kept.push_back(e);
+  for (size_t i = 0; i < kept.size();) {
+    // One run: kept entries i .. last with gaps of at most kMaxRunGapVertices vertices.
+    size_t last = i;
+    while (last + 1 < kept.size() && t.vertices[kept[last + 1]] - t.vertices[kept[last]] <= kMaxRunGapVertices + 1)
+      ++last;
+    float run_max = 0;
+    for (size_t r = i; r <= last; ++r) run_max = std::max(run_max, max_abs_delta(t, kept[r], kept[r] + 1));
+    // The run's floats, padded with zero codes to whole blocks of NodeLayout::kRunBlockFloats (moved
+    // back from the end of the mesh where needed; a mesh of fewer floats is not padded).
+    const uint32_t first_used = 3 * t.vertices[kept[i]], end_used = 3 * t.vertices[kept[last]] + 3;
+    const uint32_t mesh_floats = uint32_t(3 * vertex_count);
+    uint32_t count = end_used - first_used, first = first_used;
+    if (mesh_floats >= NodeLayout::kRunBlockFloats) {
+      count = (count + NodeLayout::kRunBlockFloats - 1) / NodeLayout::kRunBlockFloats * NodeLayout::kRunBlockFloats;
+      first = std::min(first_used, mesh_floats - std::min(mesh_floats, count));
+      count = std::min(count, mesh_floats);
+    }
+    // run_max > 0 (a kept entry moves its vertex). A run whose largest component is at most 127
+    // coarse steps takes int8 codes, at most 32767 int16 ones (their step run_max / 127 or / 32767 is
+    // then at most the coarse step, so the bound is the same), a larger one (over kMaxQuantizedDeltaM)
+    // or one too small for a normal float scale keeps its float deltas.
+    const bool tiny = !(run_max / 127.0f >= std::numeric_limits<float>::min());
+    const int kind = tiny ? 32 : run_max <= 127.0f * coarse ? 8 : run_max <= 32767.0f * coarse ? 16 : 32;
+    const int limit = kind == 8 ? 127 : 32767;
+    const size_t offset = kind == 8 ? layout.run_codes8.size() : kind == 16 ? layout.run_codes.size()
+                                                                            : layout.float_run_deltas.size();
+    NodeLayout::Run run{first, count, uint32_t(offset), kind == 32 ? 1.0f : run_max / float(limit)};
+    if (kind == 8)
+      layout.run_codes8.resize(offset + run.float_count, 0);
+    else if (kind == 16)
+      layout.run_codes.resize(offset + run.float_count, 0);
+    else
+      layout.float_run_deltas.resize(offset + run.float_count, 0.0f);
+    for (size_t r = i; r <= last; ++r) {
+      const uint32_t e = kept[r], v = t.vertices[e];
+      for (int j = 0; j < 3; ++j) {
+        const size_t at = run.code_offset + 3 * v + j - first;
+        const float d = t.deltas[3 * size_t(e) + j];
+        if (kind == 8)
+          layout.run_codes8[at] = int8_t(quantize(d, run.scale, limit));
+        else if (kind == 16)
+          layout.run_codes[at] = int16_t(quantize(d, run.scale, limit));
+        else
+          layout.float_run_deltas[at] = d;
+      }
+      moving[v] = 1;
+    }
+    (kind == 8 ? layout.runs8 : kind == 16 ? layout.runs : layout.float_runs).push_back(run);
+    i = last + 1;
+  }
+}
+
 NodeLayout derive_layout(const NodeData& node) {
   NodeLayout layout;
   const MorphTargets& t = node.targets;
   const size_t vertex_count = node.positions.size() / 3;
   std::vector<char> moving(vertex_count, 0);
   layout.run_offsets.push_back(0);
+  layout.run8_offsets.push_back(0);
+  layout.float_run_offsets.push_back(0);
   for (size_t k = 0; k < t.count(); ++k) {
-    for (uint32_t e = t.offsets[k]; e < t.offsets[k + 1];) {
-      // One run: entries e .. end with gaps of at most kMaxRunGapVertices vertices.
-      uint32_t end = e + 1;
-      while (end < t.offsets[k + 1] && t.vertices[end] - t.vertices[end - 1] <= kMaxRunGapVertices + 1) ++end;
-      const uint32_t first = t.vertices[e], last = t.vertices[end - 1];
-      NodeLayout::Run run{3 * first, 3 * (last - first + 1), uint32_t(layout.run_deltas.size())};
-      layout.run_deltas.resize(layout.run_deltas.size() + run.float_count, 0.0f);
-      for (uint32_t i = e; i < end; ++i) {
-        std::copy_n(&t.deltas[3 * size_t(i)], 3, &layout.run_deltas[run.delta_offset + 3 * (t.vertices[i] - first)]);
-        if (t.deltas[3 * size_t(i)] != 0 || t.deltas[3 * size_t(i) + 1] != 0 || t.deltas[3 * size_t(i) + 2] != 0)
-          moving[t.vertices[i]] = 1;
-      }
-      layout.runs.push_back(run);
-      e = end;
-    }
+    add_target_runs(t, k, vertex_count, layout, moving);
     layout.run_offsets.push_back(uint32_t(layout.runs.size()));
+    layout.run8_offsets.push_back(uint32_t(layout.runs8.size()));
+    layout.float_run_offsets.push_back(uint32_t(layout.float_runs.size()));
   }
   for (uint32_t v : node.correctives.vertices) moving[v] = 1;
 
@@ -187,31 +263,29 @@ NodeLayout derive_layout(const NodeData& node) {
     if (moves) layout.moving_triangles.insert(layout.moving_triangles.end(), {a, b, c});
   }
   layout.neutral_normals.resize(vertex_count * 3);
-  std::vector<uint32_t> normal_index(vertex_count, 0);
   for (size_t v = 0; v < vertex_count; ++v) {
     float s[3];
     for (int i = 0; i < 3; ++i) s[i] = sums[3 * v + i] + static_sums[3 * v + i];
     const float length2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
     const float inverse = length2 > 0 ? 1.0f / std::sqrt(length2) : 0.0f;
     for (int i = 0; i < 3; ++i) layout.neutral_normals[3 * v + i] = length2 > 0 ? s[i] * inverse : (i == 2 ? 1.0f : 0.0f);
-    if (normal_changes[v]) {
-      normal_index[v] = uint32_t(layout.normal_vertices.size());
-      layout.normal_vertices.push_back(uint32_t(v));
-      layout.normal_static_sums.insert(layout.normal_static_sums.end(), &static_sums[3 * v], &static_sums[3 * v] + 3);
-    }
+    if (normal_changes[v]) layout.normal_vertices.push_back(uint32_t(v));
   }
-  // Each changing normal's moving triangles (CSR, in triangle order).
-  const size_t normal_count = layout.normal_vertices.size();
-  layout.normal_face_offsets.assign(normal_count + 1, 0);
-  for (uint32_t v : layout.moving_triangles) ++layout.normal_face_offsets[normal_index[v] + 1];
-  for (size_t i = 0; i < normal_count; ++i) layout.normal_face_offsets[i + 1] += layout.normal_face_offsets[i];
-  layout.normal_faces.resize(layout.moving_triangles.size());
-  std::vector<uint32_t> fill(layout.normal_face_offsets.begin(), layout.normal_face_offsets.end() - 1);
-  for (size_t c = 0; c < layout.moving_triangles.size(); ++c)
-    layout.normal_faces[fill[normal_index[layout.moving_triangles[c]]]++] = uint32_t(c / 3);
+  for (size_t v = 0; v < vertex_count;) {
+    if (normal_changes[v]) {
+      ++v;
+      continue;
+    }
+    size_t end = v + 1;
+    while (end < vertex_count && !normal_changes[end]) ++end;
+    layout.neutral_normal_runs.insert(layout.neutral_normal_runs.end(), {uint32_t(v), uint32_t(end - v)});
+    v = end;
+  }
+  for (uint32_t v : layout.normal_vertices)
+    layout.normal_static_sums.insert(layout.normal_static_sums.end(), &static_sums[3 * size_t(v)],
+                                     &static_sums[3 * size_t(v)] + 3);
   return layout;
 }
-
 }  // namespace
 
 const char* interpolation_name(Interpolation interpolation) {

@@ -297,9 +297,15 @@ ORIS_ALWAYS_INLINE void base_chunk_body(const float* mean, const int16_t* basis1
   add_columns(basis8, columns8, floats, j0, j1, w + columns16, out);
 }
 
-// The same loop compiled twice (simd_dispatch.h): for AVX2 + FMA (about 2.4x faster on the int8 columns)
-// and for the baseline target; base_chunk picks one by the CPU.
+// The same loop compiled three times (simd_dispatch.h): for AVX-512, for AVX2 + FMA (about 2.4x faster
+// than the baseline on the int8 columns) and for the baseline target; base_chunk picks one by the CPU.
 ORIS_TARGET_AVX2_FMA ORIS_NOINLINE void base_chunk_avx2(
+    const float* mean, const int16_t* basis16, size_t columns16, const int8_t* basis8, size_t columns8,
+    size_t floats, const float* w, size_t j0, size_t j1, float* out) {
+  base_chunk_body(mean, basis16, columns16, basis8, columns8, floats, w, j0, j1, out);
+}
+
+ORIS_TARGET_AVX512 ORIS_NOINLINE void base_chunk_avx512(
     const float* mean, const int16_t* basis16, size_t columns16, const int8_t* basis8, size_t columns8,
     size_t floats, const float* w, size_t j0, size_t j1, float* out) {
   base_chunk_body(mean, basis16, columns16, basis8, columns8, floats, w, j0, j1, out);
@@ -313,7 +319,9 @@ ORIS_NOINLINE void base_chunk_baseline(const float* mean, const int16_t* basis16
 
 inline void base_chunk(const float* mean, const int16_t* basis16, size_t columns16, const int8_t* basis8,
                        size_t columns8, size_t floats, const float* w, size_t j0, size_t j1, float* out) {
-  if (runtime::detail::cpu_has_avx2_fma())
+  if (runtime::detail::cpu_has_avx512())
+    base_chunk_avx512(mean, basis16, columns16, basis8, columns8, floats, w, j0, j1, out);
+  else if (runtime::detail::cpu_has_avx2_fma())
     base_chunk_avx2(mean, basis16, columns16, basis8, columns8, floats, w, j0, j1, out);
   else
     base_chunk_baseline(mean, basis16, columns16, basis8, columns8, floats, w, j0, j1, out);

@@ -21,7 +21,6 @@ Player::Player(std::shared_ptr<const Clip> clip, size_t node) : clip_(std::move(
   overrides_.target_count = node_->target_count();
   weights_.assign(node_->target_count(), 0.0f);
   scratch_.assign(3 * node_->vertex_count(), 0.0f);
-  face_normals_.assign(node_->layout().moving_triangles.size(), 0.0f);
   const NodeCorrectives& c = node_->correctives();
   if (c.present() && c.raw.empty())
     for (std::vector<float>& slot : cache_) slot.assign(3 * c.vertices.size(), 0.0f);
@@ -85,7 +84,7 @@ bool Player::evaluate(double time_s, StridedSpan<float> positions, StridedSpan<f
   }
   if (!evaluate.Run()) return false;
   if (normals.empty()) return true;
-  const EvaluateNormalsJob shade{node_, StridedSpan<const float>(positions), normals, Span<float>(face_normals_)};
+  const EvaluateNormalsJob shade{node_, StridedSpan<const float>(positions), normals, Span<float>()};
   return shade.Run();
 }
 

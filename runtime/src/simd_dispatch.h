@@ -1,11 +1,16 @@
-// Run-time choice between an AVX2 + FMA build of a hot loop and the baseline (SSE2 on x86-64) build,
-// standard C++ plus GCC/Clang attributes; private to the runtime's sources.
+// Run-time choice between an AVX-512, an AVX2 + FMA and the baseline (SSE2 on x86-64) build of a hot
+// loop, standard C++ plus GCC/Clang attributes; private to the runtime's sources.
 //
+//   ORIS_TARGET_AVX512    on a function definition: compile it for AVX-512 (F, BW, VL, DQ) + FMA
 //   ORIS_TARGET_AVX2_FMA  on a function definition: compile it for AVX2 + FMA (empty where unsupported)
 //   ORIS_ALWAYS_INLINE    on the shared loop body, so each caller compiles it for its own target
 //   ORIS_NOINLINE         on the two builds, so neither is folded into a caller of the other target
 //   oris::runtime::detail::cpu_has_avx2_fma()  true when the running CPU has AVX2 and FMA (false where
 //                                              ORIS_TARGET_AVX2_FMA is empty)
+//   oris::runtime::detail::cpu_has_avx512()    true when it also has AVX-512 F, BW, VL and DQ
+//
+// The loops are element-wise (no reductions across lanes) and the AVX2 and AVX-512 builds contract
+// the same expressions into FMAs, so they give the same bits; only the lane count differs.
 //
 // The choice depends only on the CPU, so every thread of a process computes the same bits. The AVX2
 // build contracts a * b + c into one FMA (one rounding), so its results can differ from the baseline
@@ -16,9 +21,11 @@
     !defined(ORIS_NO_SIMD_DISPATCH)
 #define ORIS_SIMD_DISPATCH 1
 #define ORIS_TARGET_AVX2_FMA __attribute__((target("avx2,fma")))
+#define ORIS_TARGET_AVX512 __attribute__((target("avx512f,avx512bw,avx512vl,avx512dq,avx2,fma")))
 #else
 #define ORIS_SIMD_DISPATCH 0
 #define ORIS_TARGET_AVX2_FMA
+#define ORIS_TARGET_AVX512
 #endif
 
 #if defined(__GNUC__) || defined(__clang__)
@@ -36,6 +43,19 @@ inline bool cpu_has_avx2_fma() {
   static const bool has = [] {
     __builtin_cpu_init();
     return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  }();
+  return has;
+#else
+  return false;
+#endif
+}
+
+inline bool cpu_has_avx512() {
+#if ORIS_SIMD_DISPATCH
+  static const bool has = [] {
+    __builtin_cpu_init();
+    return cpu_has_avx2_fma() && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+           __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq");
   }();
   return has;
 #else

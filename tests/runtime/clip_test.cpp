@@ -2,6 +2,7 @@
 // node and field. The derived layout (runs, changing normals) and time mapping.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -67,28 +68,110 @@ TEST(RuntimeClip, ErrorsNameTheNodeAndField) {
   EXPECT_TRUE(has(problem([](ClipData& d) { d.nodes[0].correctives.vertices.pop_back(); }), "correctives.stream"));
 }
 
-TEST(RuntimeClip, LayoutCoversEveryTargetEntry) {
+// The runs reproduce every entry of every target within min(its largest |component|, 8 mm) / 65534
+// (the bound NodeLayout states, computed here from the input), and the gap vertices a run fills are
+// exactly zero.
+TEST(RuntimeClip, LayoutReproducesEveryTargetEntryWithinTheQuantizationBound) {
   std::string error;
   const auto clip = Clip::create(testing::two_node_clip_data(), &error);
   ASSERT_TRUE(clip);
   const ClipNode& node = clip->node(1);
   const NodeLayout& layout = node.layout();
   const MorphTargets& t = node.targets();
-  for (size_t k = 0; k < t.count(); ++k)
-    for (uint32_t e = t.offsets[k]; e < t.offsets[k + 1]; ++e) {
-      bool found = false;
-      for (uint32_t r = layout.run_offsets[k]; r < layout.run_offsets[k + 1]; ++r) {
-        const NodeLayout::Run& run = layout.runs[r];
-        const uint32_t f = 3 * t.vertices[e];
-        if (f >= run.first_float && f < run.first_float + run.float_count) {
-          found = true;
-          for (int j = 0; j < 3; ++j) EXPECT_EQ(layout.run_deltas[run.delta_offset + f - run.first_float + j], t.deltas[3 * e + j]);
+  ASSERT_EQ(layout.target_max_error_m.size(), t.count());
+  EXPECT_FALSE(layout.runs.empty());
+  size_t left_out = 0;
+  for (size_t k = 0; k < t.count(); ++k) {
+    float largest = 0;
+    for (size_t j = 3 * size_t(t.offsets[k]); j < 3 * size_t(t.offsets[k + 1]); ++j)
+      largest = std::max(largest, std::fabs(t.deltas[j]));
+    const double bound = std::min(double(largest), 8e-3) / 65534.0 * (1 + 1e-6);  // (float rounding of the scale)
+    EXPECT_LE(layout.target_max_error_m[k], bound) << k;
+    std::vector<float> dense(3 * node.vertex_count(), 0.0f);  // the target as the runs have it
+    std::vector<char> covered(node.vertex_count(), 0);
+    for (int bits : {16, 8, 32}) {
+      const std::vector<uint32_t>& offsets =
+          bits == 16 ? layout.run_offsets : bits == 8 ? layout.run8_offsets : layout.float_run_offsets;
+      const std::vector<NodeLayout::Run>& runs = bits == 16 ? layout.runs : bits == 8 ? layout.runs8 : layout.float_runs;
+      for (uint32_t r = offsets[k]; r < offsets[k + 1]; ++r) {
+        const NodeLayout::Run& run = runs[r];
+        ASSERT_GT(run.scale, 0.0f);
+        ASSERT_LE(run.first_float + run.float_count, dense.size());
+        for (uint32_t f = 0; f < run.float_count; ++f) {
+          const float code = bits == 16  ? float(layout.run_codes.at(run.code_offset + f))
+                             : bits == 8 ? float(layout.run_codes8.at(run.code_offset + f))
+                                         : layout.float_run_deltas.at(run.code_offset + f);
+          dense[run.first_float + f] += code * run.scale;  // runs of one target never overlap but in zeros
+          covered[(run.first_float + f) / 3] = 1;
         }
       }
-      EXPECT_TRUE(found) << k << " " << e;
     }
+    std::vector<char> in_target(node.vertex_count(), 0);
+    for (uint32_t e = t.offsets[k]; e < t.offsets[k + 1]; ++e) {
+      const uint32_t v = t.vertices[e];
+      in_target[v] = 1;
+      if (!covered[v]) ++left_out;
+      for (int j = 0; j < 3; ++j)
+        EXPECT_NEAR(dense[3 * v + j], t.deltas[3 * size_t(e) + j], bound + 6e-8 * std::fabs(t.deltas[3 * size_t(e) + j]))
+            << "target " << k << " entry " << e;  // + half a float ulp of the delta (code x scale rounds)
+    }
+    for (size_t v = 0; v < node.vertex_count(); ++v) {
+      if (in_target[v]) continue;
+      for (int j = 0; j < 3; ++j) EXPECT_EQ(dense[3 * v + j], 0.0f) << "target " << k << " vertex " << v;
+    }
+  }
+  EXPECT_EQ(left_out, 0u);  // every entry is in a run
   EXPECT_EQ(layout.neutral_normals.size(), 3 * node.vertex_count());
   EXPECT_NEAR(layout.neutral_normals[2], 1.0f, 1e-6);  // a flat grid in z = 0
+}
+
+// With a target's largest component over 8 mm, its coarsest step is 8 mm / 32767 (bound 1.22e-7 m): a
+// small run (at most 127 steps) takes int8 codes with its own finer scale (so even a 1e-7 m entry is
+// kept), a middle one int16 codes, one over 8 mm keeps its floats.
+TEST(RuntimeClip, LayoutPicksInt8Int16OrFloatRunsWithinTheBound) {
+  ClipData data;
+  data.frame_count = 1;
+  NodeData node = testing::grid_node("actor", 6);  // 49 vertices
+  node.targets.names = {"t"};
+  node.targets.offsets = {0, 4};
+  node.targets.vertices = {0, 12, 24, 36};
+  node.targets.deltas = {0.02f, 0, -0.01f,      // float run
+                         1e-3f, -5e-4f, 0,      // int16 run
+                         2e-5f, -1e-5f, 1e-6f,  // int8 run (<= 127 x 2.44e-7 = 3.1e-5 m)
+                         1e-7f, -1e-7f, 5e-8f}; // int8 run, scale 1e-7 / 127
+  node.weights.times = {0};
+  node.weights.values = {1};
+  data.nodes.push_back(node);
+  std::string error;
+  const auto clip = Clip::create(std::move(data), &error);
+  ASSERT_TRUE(clip) << error;
+  const NodeLayout& layout = clip->node(0).layout();
+  const double bound = 8e-3 / 65534 * (1 + 1e-6);
+  EXPECT_NEAR(layout.target_max_error_m[0], 8e-3 / 65534, 1e-12);
+  struct Kind {
+    const std::vector<NodeLayout::Run>& runs;
+    uint32_t vertex;
+  };
+  ASSERT_EQ(layout.float_runs.size(), 1u);
+  ASSERT_EQ(layout.runs.size(), 1u);
+  ASSERT_EQ(layout.runs8.size(), 2u);
+  for (const Kind& kind : {Kind{layout.float_runs, 0}, Kind{layout.runs, 12}, Kind{layout.runs8, 24}, Kind{layout.runs8, 36}}) {
+    const NodeLayout::Run& run = kind.runs[kind.vertex == 36 ? 1 : 0];
+    ASSERT_LE(run.first_float, 3 * kind.vertex);
+    ASSERT_GE(run.first_float + run.float_count, 3 * kind.vertex + 3);
+    EXPECT_LT(run.first_float + run.float_count, 3 * kind.vertex + 36);  // not the next entry's vertex
+    for (uint32_t j = 0; j < 3; ++j) {
+      const size_t at = run.code_offset + 3 * kind.vertex + j - run.first_float;
+      const double value = &kind.runs == &layout.float_runs ? double(layout.float_run_deltas[at])
+                           : &kind.runs == &layout.runs     ? layout.run_codes[at] * double(run.scale)
+                                                            : layout.run_codes8[at] * double(run.scale);
+      const float d = node.targets.deltas[size_t(kind.vertex / 12 * 3 + j)];
+      EXPECT_NEAR(value, d, bound + 6e-8 * std::fabs(d)) << kind.vertex << " " << j;
+      if (kind.vertex == 36) {
+        EXPECT_NEAR(value, d, 1e-7 / 254 * (1 + 1e-5)) << j;  // its own run's step
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // neighbouring frames), normals of a known mesh, and the player chaining the jobs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -53,6 +54,14 @@ TEST(RuntimeEvaluate, PositionsMatchABruteForceDenseSum) {
     for (size_t j = 0; j < expected.size(); ++j) expected[j] += double(weights[k]) * dense[k][j];
   for (size_t i = 0; i < c; ++i)
     for (int j = 0; j < 3; ++j) expected[3 * cv[i] + j] += double(amount) * raw[3 * i + j];
+  // The stated accuracy (evaluate_positions_job.h): each target within |w| x min(its largest
+  // |component|, 8 mm) / 65534 (quantized runs), plus 1e-7 m for float arithmetic on ~10 cm positions.
+  double tolerance = 1e-7;
+  for (size_t k = 0; k < dense.size(); ++k) {
+    float largest = 0;
+    for (float d : dense[k]) largest = std::max(largest, std::fabs(d));
+    tolerance += std::fabs(double(weights[k])) * std::min(double(largest), 8e-3) / 65534.0;
+  }
 
   std::vector<float> out(3 * v, -1.0f);
   EvaluatePositionsJob job;
@@ -62,7 +71,7 @@ TEST(RuntimeEvaluate, PositionsMatchABruteForceDenseSum) {
   job.corrective_amount = amount;
   job.positions = StridedSpan<float>::packed(Span<float>(out));
   ASSERT_TRUE(job.Run());
-  for (size_t j = 0; j < out.size(); ++j) ASSERT_NEAR(out[j], expected[j], 1e-7) << j;
+  for (size_t j = 0; j < out.size(); ++j) ASSERT_NEAR(out[j], expected[j], tolerance) << j;
 
   // The same into an interleaved 32-byte vertex (position at byte 4), through the scratch.
   std::vector<float> interleaved(8 * v, 7.0f), scratch(3 * v);
@@ -74,6 +83,36 @@ TEST(RuntimeEvaluate, PositionsMatchABruteForceDenseSum) {
     for (int j = 0; j < 3; ++j) ASSERT_EQ(interleaved[8 * i + 1 + j], out[3 * i + j]);
     EXPECT_EQ(interleaved[8 * i], 7.0f);  // bytes outside the position untouched
     EXPECT_EQ(interleaved[8 * i + 4], 7.0f);
+  }
+}
+
+// A target is skipped when |w| x its largest delta (0.5 m) is under its bound (8 mm / 65534 =
+// 1.22e-7 m), i.e. for |w| < 2.44e-7; a weight just above moves the vertex by w x delta.
+TEST(RuntimeEvaluate, NegligibleWeightsAreSkipped) {
+  ClipData data;
+  data.frame_count = 1;
+  NodeData node = grid_node("actor", 2);
+  node.targets.names = {"far"};
+  node.targets.offsets = {0, 1};
+  node.targets.vertices = {4};
+  node.targets.deltas = {0.5f, 0, 0};
+  node.weights.times = {0};
+  node.weights.values = {0};
+  const std::vector<float> neutral = node.positions;
+  data.nodes.push_back(std::move(node));
+  const auto clip = make_clip(std::move(data));
+  const double bound = 8e-3 / 65534;
+  for (float w : {2e-7f, -2e-7f, 3e-7f, 2e-6f}) {
+    std::vector<float> out(neutral.size());
+    const std::vector<float> weights = {w};
+    EvaluatePositionsJob job;
+    job.node = &clip->node(0);
+    job.weights = Span<const float>(weights);
+    job.positions = StridedSpan<float>::packed(Span<float>(out));
+    ASSERT_TRUE(job.Run());
+    const bool skipped = std::fabs(double(w)) * 0.5 < bound;
+    EXPECT_EQ(out[12] == neutral[12], skipped) << w;
+    EXPECT_NEAR(out[12], neutral[12] + 0.5 * double(w), bound + 2e-9) << w;  // + float rounding at 1 cm
   }
 }
 

@@ -78,22 +78,48 @@ struct ClipData {
 struct NodeLayout {
   // Each target as runs of consecutive vertices (short gaps of unmoved vertices filled with zeros),
   // so evaluation is a contiguous multiply-add: floats [first_float, first_float + float_count) of
-  // the #V x 3 positions += weight x run_deltas[delta_offset ...].
+  // the #V x 3 positions += (weight x scale) x run_codes[code_offset ...].
+  //
+  // The deltas are quantized, one scale per run (metres per code unit). A target's coarsest step is
+  // min(its largest |component|, kMaxQuantizedDeltaM) / 32767; a run whose largest |component| is at
+  // most 127 steps takes int8 codes (scale: that largest / 127), at most 32767 steps int16 codes
+  // (that largest / 32767), and a larger one keeps its float deltas (float_runs); every entry is kept
+  // (tiny ones in runs of their own get a fine scale). So every component d of target k is
+  // reproduced within target_max_error_m[k] = min(max |component of target k|, 8 mm) / 65534 (half
+  // the coarsest step: at most 0.122 um) plus float rounding (2^-24 |d|): a weight w adds at most |w|
+  // times that error to a position.
+  static constexpr float kMaxQuantizedDeltaM = 8e-3f;
+  // Runs are padded with zero codes to whole blocks of kRunBlockFloats (one AVX2 register), so the
+  // loop has no remainder (a node of fewer floats has unpadded runs).
+  static constexpr uint32_t kRunBlockFloats = 8;
   struct Run {
-    uint32_t first_float, float_count, delta_offset;
+    uint32_t first_float, float_count, code_offset;
+    float scale;  // metres per code unit, > 0
   };
   std::vector<uint32_t> run_offsets;  // #T + 1 into runs
   std::vector<Run> runs;
-  std::vector<float> run_deltas;       // metres
-  std::vector<float> neutral_normals;  // #V x 3, unit, area-weighted normals of the neutral mesh
+  std::vector<int16_t> run_codes;        // the int16 runs' codes
+  // The int8 runs (code_offset into run_codes8) and the float runs (code_offset into float_run_deltas,
+  // scale 1).
+  std::vector<uint32_t> run8_offsets;  // #T + 1 into runs8
+  std::vector<Run> runs8;
+  std::vector<int8_t> run_codes8;
+  std::vector<uint32_t> float_run_offsets;  // #T + 1 into float_runs
+  std::vector<Run> float_runs;
+  std::vector<float> float_run_deltas;  // metres
+  std::vector<float> target_max_error_m;  // #T: the quantization bound above, metres
+  // #T: a weight with |w| below this is skipped (|w| x the target's largest |component| is then under
+  // target_max_error_m); 0 for a target that moves nothing.
+  std::vector<float> target_negligible_weight;
+  std::vector<float> neutral_normals;    // #V x 3, unit, area-weighted normals of the neutral mesh
   // Normals that can change: the corners of the triangles with a corner some target or the
   // corrective moves (every other vertex keeps its neutral normal).
   std::vector<uint32_t> normal_vertices;     // #N increasing vertex indices
   std::vector<float> normal_static_sums;     // #N x 3: the summed (2 x area) normals of the vertex's
                                              // triangles that never move
-  std::vector<uint32_t> normal_face_offsets; // #N + 1 into normal_faces
-  std::vector<uint32_t> normal_faces;        // the vertex's moving triangles (indices into moving_triangles / 3)
-  std::vector<uint32_t> moving_triangles;    // #D x 3 vertex indices
+  std::vector<uint32_t> neutral_normal_runs; // (first vertex, count) pairs: the vertices not in
+                                             // normal_vertices, which keep their neutral normal
+  std::vector<uint32_t> moving_triangles;    // #D x 3 vertex indices, in mesh order
 };
 
 class ClipNode {

@@ -1,10 +1,11 @@
 // Vertex normals of a node's deformed mesh: per vertex the sum of its triangles' (p1 - p0) x (p2 - p0)
 // (area-weighted face normals), normalized; (0, 0, 1) where that sum is zero. Only the vertices whose
-// normal can change (NodeLayout::normal_vertices) are recomputed: the moving triangles' face normals
-// into `scratch` first, then per vertex the precomputed sum of its static triangles plus its moving
-// ones (a gather, in a fixed order); the rest get the neutral normal. Float arithmetic; on x86 CPUs
-// with AVX2 + FMA an AVX2 build picked at run time (the last bit can differ from other CPUs, never
-// between threads or calls of one process). No allocation; safe to run concurrently on one clip.
+// normal can change (NodeLayout::normal_vertices) are recomputed: each starts from the precomputed sum
+// of its static triangles, the moving triangles (in mesh order) add their face normal to their three
+// corners in the output, then those vertices are normalized in place; the rest get the neutral normal.
+// Float arithmetic; on x86 CPUs with AVX2 + FMA (or AVX-512) an AVX2 (AVX-512) build picked at run
+// time (the last bit can differ from CPUs without FMA, never between threads or calls of one process).
+// No allocation; safe to run concurrently on one clip.
 #pragma once
 
 #include "oris/runtime/clip.h"
@@ -16,7 +17,8 @@ struct EvaluateNormalsJob {
   const ClipNode* node = nullptr;
   StridedSpan<const float> positions;  // #V x 3, EvaluatePositionsJob's output
   StridedSpan<float> normals;          // #V x 3 out, unit length; must not overlap positions' elements
-  Span<float> scratch;                 // NodeLayout::moving_triangles.size() floats (#D x 3)
+  Span<float> scratch;                 // unused: empty, or NodeLayout::moving_triangles.size() floats
+                                       // (what earlier versions needed; still accepted)
 
   bool Validate() const;
   bool Run() const;  // false (normals untouched) when invalid

@@ -2,10 +2,14 @@
 //   p = neutral + sum_k w_k target_k + corrective_amount x c,
 //   c = (1 - corrective_blend) x corrective0 + corrective_blend x corrective1 on the #C corrective vertices
 // (decode_correctives_job.h: the two neighbouring frames; the blend is fused here so nothing is copied).
-// Targets whose weight is exactly 0 are skipped; the rest are multiply-adds over contiguous runs
-// (NodeLayout). Float arithmetic; on x86 CPUs with AVX2 + FMA the target multiply-adds run in an AVX2
-// build picked at run time (fused multiply-add: the last bit can differ from other CPUs, never between
-// threads or calls of one process). No allocation; safe to run concurrently on one clip.
+// The targets are their quantized runs (NodeLayout): target k adds w_k x its deltas within
+// |w_k| x NodeLayout::target_max_error_m[k] (min(its largest |delta component|, 8 mm) / 65534, at
+// most 0.122 um) per component.
+// Targets whose |w_k| x largest |component| is under that bound are skipped
+// (NodeLayout::target_negligible_weight); the rest are multiply-adds over contiguous runs. Float arithmetic; on x86 CPUs with
+// AVX2 + FMA (or AVX-512) the target multiply-adds run in an AVX2 (AVX-512) build picked at run time
+// (fused multiply-add: the last bit can differ from CPUs without FMA, never between threads or calls
+// of one process). No allocation; safe to run concurrently on one clip.
 #pragma once
 
 #include "oris/runtime/clip.h"

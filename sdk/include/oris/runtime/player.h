@@ -58,7 +58,6 @@ class Player {
   bool correctives_enabled_ = true;
   std::vector<float> weights_;        // #T
   std::vector<float> scratch_;        // #V x 3 (positions with a byte stride other than 12)
-  std::vector<float> face_normals_;   // #D x 3, the moving triangles' normals
   std::vector<float> cache_[2];       // #C x 3 decoded frames
   int cache_frame_[2] = {-1, -1};
   int cache_next_ = 0;                // the slot to reuse when neither is kept
