@@ -5,12 +5,22 @@
 //     ORIS_ICT_RIG=<build>/data/ict/ict.rig.json (made by `ctest -R data.ict`), skipped without it.
 // The time is one whole rig (factorization + all shapes); counters: factor_ms, ms_per_shape (the
 // back-substitutions and right-hand sides alone), shapes.
+// A whole clip by retarget_clip (clip_retarget.h; what `oris retarget` runs before compressing):
+//   BM_Retarget_Clip/procedural: a 120-frame clip made here on the procedural face (its weights a
+//     smooth scripted motion, its raw correctives a smooth field on every vertex of the face);
+//   BM_Retarget_Clip/ict: ORIS_RETARGET_CLIP=<a solved ICT clip .glb> (e.g. ict-facecap, 335 frames)
+//     with ORIS_ICT_RIG for the description, skipped without them.
+// Both onto the wide-mouth creature (a bare neutral: every shape transferred), 2 threads, no lip sync;
+// counters: frames, ms_per_frame (the correctives step per frame), factor_ms, shapes_ms.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <memory>
 
+#include "oris/gltf/clip.h"
+#include "oris/importer/clip_retarget.h"
 #include "oris/importer/creature_sculpt.h"
 #include "oris/importer/deformation_transfer.h"
 #include "oris/importer/procedural_face.h"
@@ -77,5 +87,96 @@ void BM_Retarget_Rig_ict(benchmark::State& state) {
   run_case(state, *c);
 }
 BENCHMARK(BM_Retarget_Rig_ict)->Name("BM_Retarget_Rig/ict")->Unit(benchmark::kMillisecond);
+
+struct ClipCase {
+  oris::gltf::Clip clip;           // the actor's
+  oris::BlendshapeRig creature;    // the wide-mouth neutral, no shapes (all transferred)
+  oris::RigDescription desc;
+};
+
+std::unique_ptr<ClipCase> make_clip_case(oris::gltf::Clip clip, const oris::RigDescription& desc) {
+  auto c = std::make_unique<ClipCase>();
+  c->desc = desc;
+  oris::Vertices actor(static_cast<Eigen::Index>(clip.mesh.vertex_count()), 3);
+  for (size_t i = 0; i < clip.mesh.positions.size(); ++i) actor.data()[i] = clip.mesh.positions[i] / desc.unit_m;
+  c->creature.neutral = oris::sculpt_wide_mouth(actor, desc, "bench").neutral;
+  c->creature.unit_m = desc.unit_m;
+  c->creature.triangles.resize(static_cast<Eigen::Index>(clip.mesh.triangle_count()), 3);
+  for (size_t i = 0; i < clip.mesh.indices.size(); ++i) c->creature.triangles.data()[i] = int(clip.mesh.indices[i]);
+  c->clip = std::move(clip);
+  return c;
+}
+
+void run_clip_case(benchmark::State& state, const ClipCase& c) {
+  oris::ClipRetargetOptions options;
+  options.threads = 2;
+  options.actor_description = &c.desc;
+  double correctives_s = 0.0, factor_s = 0.0, shapes_s = 0.0;
+  for (auto _ : state) {
+    const oris::ClipRetargetResult r = oris::retarget_clip(c.clip, c.creature, "actor.glb", "creature.glb", options);
+    benchmark::DoNotOptimize(r.creature.mesh.positions.data());
+    correctives_s += r.correctives_s;
+    factor_s += r.factor_s;
+    shapes_s += r.shapes_s;
+  }
+  const double iterations = static_cast<double>(state.iterations());
+  state.counters["frames"] = c.clip.frame_count;
+  state.counters["ms_per_frame"] = 1e3 * correctives_s / iterations / c.clip.frame_count;
+  state.counters["factor_ms"] = 1e3 * factor_s / iterations;
+  state.counters["shapes_ms"] = 1e3 * shapes_s / iterations;
+}
+
+// The procedural face as a 120-frame clip: weights sin-driven in [0, 1], correctives a smooth field.
+oris::gltf::Clip procedural_clip(const oris::BlendshapeRig& rig, double unit_m) {
+  constexpr int kFrames = 120;
+  oris::gltf::Clip clip;
+  clip.mesh.name = "actor";
+  for (Eigen::Index i = 0; i < rig.neutral.size(); ++i)
+    clip.mesh.positions.push_back(float(rig.neutral.data()[i] * unit_m));
+  for (Eigen::Index i = 0; i < rig.triangles.size(); ++i)
+    clip.mesh.indices.push_back(uint32_t(rig.triangles.data()[i]));
+  clip.mesh.target_names = rig.shape_names;
+  for (const oris::Vertices& d : rig.deltas) {
+    std::vector<float> delta;
+    for (Eigen::Index i = 0; i < d.size(); ++i) delta.push_back(float(d.data()[i] * unit_m));
+    clip.mesh.target_deltas.push_back(std::move(delta));
+  }
+  clip.frame_count = kFrames;
+  for (int f = 0; f < kFrames; ++f)
+    for (int k = 0; k < rig.shape_count(); ++k)
+      clip.weights.push_back(float(0.5 + 0.5 * std::sin(0.11 * f + 0.7 * k)) * (k % 3 == 0 ? 1.0f : 0.0f));
+  oris::gltf::ClipCorrectives& c = clip.correctives.emplace();
+  for (int v = 0; v < rig.vertex_count(); ++v) c.vertices.push_back(uint32_t(v));
+  for (int f = 0; f < kFrames; ++f)
+    for (int v = 0; v < rig.vertex_count(); ++v)
+      for (int a = 0; a < 3; ++a)
+        c.deltas.push_back(float(2e-4 * std::sin(0.05 * f + 40.0 * rig.neutral(v, a) * unit_m + a)));
+  return clip;
+}
+
+void BM_Retarget_Clip_procedural(benchmark::State& state) {
+  static const std::unique_ptr<ClipCase> c = [] {
+    const oris::BlendshapeRig rig = oris::make_procedural_face();
+    const oris::RigDescription desc = oris::annotate_procedural(rig);
+    return make_clip_case(procedural_clip(rig, rig.unit_m), desc);
+  }();
+  run_clip_case(state, *c);
+}
+BENCHMARK(BM_Retarget_Clip_procedural)->Name("BM_Retarget_Clip/procedural")->Unit(benchmark::kMillisecond);
+
+void BM_Retarget_Clip_ict(benchmark::State& state) {
+  static const std::unique_ptr<ClipCase> c = []() -> std::unique_ptr<ClipCase> {
+    const char* clip = std::getenv("ORIS_RETARGET_CLIP");
+    const char* rig = std::getenv("ORIS_ICT_RIG");
+    if (!clip || !*clip || !rig || !*rig) return nullptr;
+    return make_clip_case(oris::gltf::read_clip(clip, "actor"), oris::read_rig_description(rig));
+  }();
+  if (!c) {
+    state.SkipWithError("set ORIS_RETARGET_CLIP to a solved ICT clip .glb and ORIS_ICT_RIG to its ict.rig.json");
+    return;
+  }
+  run_clip_case(state, *c);
+}
+BENCHMARK(BM_Retarget_Clip_ict)->Name("BM_Retarget_Clip/ict")->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

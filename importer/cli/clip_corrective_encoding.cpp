@@ -45,20 +45,25 @@ nlohmann::ordered_json corrective_options_json(const ClipCorrectiveOptions& opti
 }
 
 ClipCorrectiveSummary encode_clip_correctives(gltf::Clip& clip, const ClipCorrectiveOptions& options) {
+  return encode_clip_correctives(static_cast<gltf::ClipNode&>(clip), clip.frame_count, options);
+}
+
+ClipCorrectiveSummary encode_clip_correctives(gltf::ClipNode& clip, int frame_count,
+                                              const ClipCorrectiveOptions& options) {
   if (!clip.correctives) throw std::invalid_argument("encode_clip_correctives: the clip has no correctives");
   if (options.codec != "raw" && options.codec != "pca_residual")
     throw std::invalid_argument("encode_clip_correctives: codec must be raw or pca_residual, got " + options.codec);
   gltf::ClipCorrectives& c = *clip.correctives;
   ClipCorrectiveSummary s;
   s.codec = options.codec;
-  s.frames = clip.frame_count;
+  s.frames = frame_count;
   s.vertices = c.vertices.size();
-  s.raw_bytes = static_cast<size_t>(clip.frame_count) * c.vertices.size() * 12;
+  s.raw_bytes = static_cast<size_t>(frame_count) * c.vertices.size() * 12;
   s.stored_bytes = s.raw_bytes;
   s.portable = options.encode.portable;
   if (options.codec == "raw" && !options.encode.portable) return s;  // nothing to encode
 
-  const EncodedCorrectives encoded = encode_correctives(c.vertices, clip.frame_count, c.deltas, options.encode);
+  const EncodedCorrectives encoded = encode_correctives(c.vertices, frame_count, c.deltas, options.encode);
   s.encode_ms = encoded.encode_seconds * 1000.0;
   if (options.codec == "pca_residual") {
     s.rank = encoded.rank;

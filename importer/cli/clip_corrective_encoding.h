@@ -48,5 +48,8 @@ nlohmann::ordered_json corrective_options_json(const ClipCorrectiveOptions& opti
 // clip.portable gets the 1 + P targets scattered to #V x 3 and their weights. Throws
 // std::invalid_argument on bad options (checked by the caller first).
 ClipCorrectiveSummary encode_clip_correctives(gltf::Clip& clip, const ClipCorrectiveOptions& options);
+// The same for any node of a clip of `frame_count` frames (the creature's, in `oris retarget`).
+ClipCorrectiveSummary encode_clip_correctives(gltf::ClipNode& node, int frame_count,
+                                              const ClipCorrectiveOptions& options);
 
 }  // namespace oris::cli

@@ -31,7 +31,8 @@ namespace oris::cli {
 namespace {
 
 std::string creature_note(const std::string& node) {
-  return node == "creature" ? " (a creature node comes from `oris retarget`, issue 7, not built yet)" : "";
+  return node == "creature" ? " (a creature node comes from `oris retarget --clip CLIP.glb --creature CREATURE.glb`)"
+                            : "";
 }
 
 gltf::Clip read_clip_node(const std::string& path, const std::string& node) {
@@ -95,7 +96,7 @@ int run_bake(int argc, char** argv) {
                  "Every frame of a performance clip as a mesh (PC2, metres), played through the runtime library: "
                  "neutral + weighted blendshapes (after the animator overrides) + the exact corrective, or what a "
                  "plain glTF viewer shows.");
-  args.positional("clip", "CLIP.glb, written by `oris solve` or `oris merge`");
+  args.positional("clip", "CLIP.glb, written by `oris solve`, `oris merge` or `oris retarget`");
   args.option("node", "actor|creature", "the clip's node to bake", true);
   args.option("pc2", "OUT.pc2", "the point cache to write (start_frame = the clip's first frame)", true);
   args.flag("no-correctives", "the blendshapes only, without the corrective");

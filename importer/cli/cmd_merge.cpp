@@ -3,6 +3,8 @@
 // corrective vertex set and, sorted by start frame, follow each other without gap or overlap. Their
 // exact correctives (raw or pca_residual) are decoded and joined, then stored as
 // --corrective-codec says, with the portable targets rebuilt for the whole shot (clip_corrective_encoding.h).
+// Chunks hold the actor only: a clip with a second node (`oris retarget`'s) is refused, since
+// retargeting runs once on the merged shot.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -107,7 +109,15 @@ int run_merge(int argc, char** argv) {
   codec.encode.threads = static_cast<int>(threads);
 
   std::vector<Chunk> chunks;
-  for (const std::string& file : args.list("CHUNK.glb")) chunks.push_back({file, read_clip_file(file)});
+  for (const std::string& file : args.list("CHUNK.glb")) {
+    chunks.push_back({file, read_clip_file(file)});
+    const gltf::Clip& c = chunks.back().clip;
+    if (!c.more_nodes.empty())  // chunks are the actor's solves; retargeting runs once on the merged shot
+      throw InputError(file, "nodes",
+                       "a one-node clip (the actor's solve, as `oris solve --frames` writes it); it also holds node '" +
+                           c.more_nodes.front().node_name +
+                                      "': merge the actor chunks, then `oris retarget` the merged shot");
+  }
   std::stable_sort(chunks.begin(), chunks.end(),
                    [](const Chunk& a, const Chunk& b) { return a.clip.start_frame < b.clip.start_frame; });
   for (size_t i = 1; i < chunks.size(); ++i) {

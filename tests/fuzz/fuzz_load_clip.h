@@ -136,11 +136,23 @@ inline gltf::Clip seed_clip(int columns, int frames, const std::string& codec, b
   return c;
 }
 
+// Two nodes (`oris retarget`'s layout): seed_clip(4, 5, "pca_residual", true) as the actor and a
+// creature (the same grid, wider) with raw correctives and portable targets of its own.
+inline gltf::Clip seed_two_node_clip() {
+  gltf::Clip c = seed_clip(4, 5, "pca_residual", true);
+  gltf::ClipNode creature = seed_clip(4, 5, "raw", true);
+  creature.node_name = "creature";
+  for (size_t i = 0; i < creature.mesh.positions.size(); i += 3) creature.mesh.positions[i] *= 1.5f;
+  c.more_nodes.push_back(std::move(creature));
+  return c;
+}
+
 // The seed corpus (tests/fuzz/corpus/load_clip/): a pca_residual clip with portable targets, a raw clip,
-// and a clip without correctives.
+// a clip without correctives, and a two-node clip (actor and creature).
 inline std::vector<std::string> seed_clip_glbs() {
   return {gltf::encode_clip_glb(seed_clip(4, 6, "pca_residual", true)), gltf::encode_clip_glb(seed_clip(3, 4, "raw", false)),
-          gltf::encode_clip_glb(seed_clip(2, 3, "", false))};
+          gltf::encode_clip_glb(seed_clip(2, 3, "", false)),
+          gltf::encode_clip_glb(seed_two_node_clip())};
 }
 
 }  // namespace oris::fuzz

@@ -37,12 +37,14 @@ TEST(CliDispatch, EverySubcommandHasHelp) {
   }
 }
 
-TEST(CliDispatch, UnbuiltSubcommandsExitTwoSayingSo) {
-  for (std::vector<std::string> cmd :
-       std::vector<std::vector<std::string>>{{"retarget"}, {"render"}}) {
+// The last two stubs (issue 7's retarget, the render) are built: without arguments they are bad usage
+// naming what is missing, not "not built yet".
+TEST(CliDispatch, FormerlyUnbuiltSubcommandsAskForTheirArguments) {
+  for (std::vector<std::string> cmd : std::vector<std::vector<std::string>>{{"retarget"}, {"render"}}) {
     const auto run = run_oris(cmd);
     EXPECT_EQ(run.exit_code, 2) << cmd[0];
-    EXPECT_NE(run.err.find("not built yet"), std::string::npos) << cmd[0] << ": " << run.err;
+    EXPECT_EQ(run.err.find("not built yet"), std::string::npos) << cmd[0] << ": " << run.err;
+    EXPECT_NE(run.err.find("missing"), std::string::npos) << cmd[0] << ": " << run.err;
   }
 }
 

@@ -1,10 +1,11 @@
 // Clips seen by tools outside the project (issue 5 item 6), through the npm packages that
 // scripts/install-deps.sh installs into tests/interop/node_modules: the Khronos glTF validator reports 0
-// errors and 0 warnings on a default (compressed, portable) clip and on a raw-codec clip, and a node
-// script built on @gltf-transform/core (tests/interop/sample_clip.mjs: its own LINEAR sampling of the
-// weights animation, POSITION + sum_k w_k target_k in float64) shows the same meshes as
-// `oris bake --portable` to 1e-6 m on every vertex. Without node or the packages the tests skip and say
-// so; with ORIS_REQUIRE_DATA=1 (.ci/run) they fail instead.
+// errors and 0 warnings on a default (compressed, portable) clip, on a raw-codec clip and on a two-node clip
+// (`oris retarget`: actor and creature), and a node script built on @gltf-transform/core
+// (tests/interop/sample_clip.mjs: its own LINEAR sampling of the weights animation, POSITION + sum_k w_k
+// target_k in float64) shows the same meshes as `oris bake --portable` to 1e-6 m on every vertex, the
+// creature node too. Without node or the packages the tests skip and say so; with ORIS_REQUIRE_DATA=1
+// (.ci/run) they fail instead.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -114,10 +115,27 @@ const Fixture& fixture() {
   return f;
 }
 
+// The compressed clip retargeted onto the rig's wide-mouth creature: nodes actor and creature.
+const fs::path& two_node_clip() {
+  static const fs::path clip = [] {
+    const Fixture& k = fixture();
+    const fs::path creature = k.shot.dir / "creature.glb", out = k.shot.dir / "two_nodes.glb";
+    const auto sculpt = run_oris({"rig", "creature", (k.shot.dir / "procedural.glb").string(), "--preset",
+                                  "wide-mouth", "--out", creature.string(), "--rig-description", k.shot.rig.string(),
+                                  "--quiet"});
+    EXPECT_EQ(sculpt.exit_code, 0) << sculpt.err;
+    const auto retarget = run_oris({"retarget", "--clip", k.compressed.string(), "--creature", creature.string(),
+                                    "--out", out.string(), "--threads", "2", "--quiet"});
+    EXPECT_EQ(retarget.exit_code, 0) << retarget.err;
+    return out;
+  }();
+  return clip;
+}
+
 TEST(InteropNpm, GltfValidatorReportsNoErrorsOrWarnings) {
   ORIS_REQUIRE_NPM();
   const Fixture& f = fixture();
-  for (const fs::path& clip : {f.compressed, f.raw}) {
+  for (const fs::path& clip : {f.compressed, f.raw, two_node_clip()}) {
     const auto run = run_node("validate.mjs", {clip.string()});
     std::printf("%s", run.out.c_str());
     EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
@@ -186,6 +204,32 @@ TEST(InteropNpm, GltfTransformSamplingMatchesOrisBakePortable) {
   }
   std::printf("gltf-transform sampling vs oris bake --portable at frames %d, %d, %d: max %.3g m\n", frames[0],
               frames[1], frames[2], worst_m);
+  EXPECT_LE(worst_m, 1e-6);
+}
+
+// The creature node of a two-node clip, as glTF Transform samples it, is what `oris bake --portable
+// --node creature` bakes.
+TEST(InteropNpm, GltfTransformSamplesTheCreatureNodeAsOrisBakePortable) {
+  ORIS_REQUIRE_NPM();
+  const Fixture& f = fixture();
+  const fs::path baked = f.shot.dir / "creature_portable.pc2";
+  const auto bake = run_oris(
+      {"bake", two_node_clip().string(), "--node", "creature", "--pc2", baked.string(), "--portable", "--quiet"});
+  ASSERT_EQ(bake.exit_code, 0) << bake.err;
+  const oris::PointCache cache = oris::read_point_cache(baked.string());
+  const size_t vertices = static_cast<size_t>(cache.point_count);
+  const int frame = kFirstFrame + kFrames / 2;
+  const fs::path sampled = f.shot.dir / "creature_sampled.f64";
+  const auto run = run_node("sample_clip.mjs", {two_node_clip().string(), "--node", "creature", "--out",
+                                                sampled.string(), "--frames", std::to_string(frame)});
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  const std::string bytes = slurp(sampled);
+  ASSERT_EQ(bytes.size(), vertices * 3 * sizeof(double));
+  std::vector<double> positions(vertices * 3);
+  std::memcpy(positions.data(), bytes.data(), bytes.size());
+  const float* expected = cache.sample(frame - kFirstFrame);
+  double worst_m = 0.0;
+  for (size_t i = 0; i < positions.size(); ++i) worst_m = std::max(worst_m, std::abs(positions[i] - expected[i]));
   EXPECT_LE(worst_m, 1e-6);
 }
 

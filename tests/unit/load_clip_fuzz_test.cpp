@@ -20,11 +20,12 @@ std::string check(const std::string& bytes) {
 
 TEST(LoadClipFuzz, SeedsLoadAndPassTheFuzzBody) {
   const std::vector<std::string> seeds = fuzz::seed_clip_glbs();
-  ASSERT_EQ(seeds.size(), 3u);
+  ASSERT_EQ(seeds.size(), 4u);
   for (size_t i = 0; i < seeds.size(); ++i) {
     EXPECT_NO_THROW(loader::load_clip_from_memory(seeds[i], "seed.glb")) << "seed " << i;
     EXPECT_EQ(check(seeds[i]), "") << "seed " << i;
   }
+  EXPECT_EQ(loader::load_clip_from_memory(seeds[3], "seed.glb")->node_count(), 2u);  // actor and creature
 }
 
 TEST(LoadClipFuzz, CommittedCorpusPassesTheFuzzBody) {

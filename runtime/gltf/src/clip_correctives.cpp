@@ -16,15 +16,18 @@ namespace {
   throw GltfError("clip", field, expected);
 }
 
-const ClipCorrectives& correctives_of(const Clip& clip) {
-  if (!clip.correctives) fail("correctives", "a clip with correctives");
-  return *clip.correctives;
+const ClipCorrectives& correctives_of(const ClipNode& node) {
+  if (!node.correctives) fail("correctives", "a clip node with correctives (" + node.node_name + " has none)");
+  return *node.correctives;
 }
 
 }  // namespace
 
 ClipCorrectiveDecoder::ClipCorrectiveDecoder(const Clip& clip)
-    : correctives_(&correctives_of(clip)), frame_count_(clip.frame_count) {
+    : ClipCorrectiveDecoder(static_cast<const ClipNode&>(clip), clip.frame_count) {}
+
+ClipCorrectiveDecoder::ClipCorrectiveDecoder(const ClipNode& node, int frame_count)
+    : correctives_(&correctives_of(node)), frame_count_(frame_count) {
   const size_t floats = correctives_->vertices.size() * 3;
   if (frame_count_ < 1) fail("frame_count", "at least 1 sample");
   if (correctives_->codec == kRawCodec) {

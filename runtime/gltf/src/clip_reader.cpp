@@ -1,8 +1,8 @@
 // read_clip: a performance clip (layout in clip.h) read through the checked glTF document of
 // gltf_document.h: extras.oris_clip, the node and its mesh, the "performance" weights animation, the
 // portable corrective targets (split off the rig's) and the ORIS_corrective_deltas extension (raw
-// deltas or a pca_residual stream, fully validated), every reference, count and byte range checked
-// before use.
+// deltas or a pca_residual stream, fully validated), for one node or every animated node, every
+// reference, count and byte range checked before use.
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -143,7 +143,7 @@ std::vector<float> read_floats(Document& doc, size_t index, const std::string& f
 }
 
 // The weights of every morph target of the mesh (frame_count x #targets). Returns the output field.
-std::string read_weights(Document& doc, size_t animation, size_t node, Clip& clip) {
+std::string read_weights(Document& doc, size_t animation, size_t node, const Clip& clip, ClipNode& out) {
   const std::string apath = "animations[" + std::to_string(animation) + "]";
   const json& a = doc.array("animations")[animation];
   const std::optional<size_t> channel = weights_channel(doc, animation, node);
@@ -172,9 +172,9 @@ std::string read_weights(Document& doc, size_t animation, size_t node, Clip& cli
                                 " ((start_frame + i - time_origin_frame) / fps of extras.oris_clip), found " +
                                 std::to_string(times[i]));
   }
-  const size_t targets = clip.mesh.target_count();
-  clip.weights = read_floats(doc, doc.reference(sampler, "output", spath, "accessors"), spath + ".output", kWeightsUse,
-                             frames * targets, "frame_count x #morph targets");
+  const size_t targets = out.mesh.target_count();
+  out.weights = read_floats(doc, doc.reference(sampler, "output", spath, "accessors"), spath + ".output", kWeightsUse,
+                            frames * targets, "frame_count x #morph targets");
   return spath + ".output";
 }
 
@@ -204,12 +204,22 @@ size_t accessor_view_bytes(Document& doc, size_t index, std::set<size_t>& counte
   return bytes;
 }
 
-// Moves the portable corrective targets (extras.oris_clip.portable_correctives) off the mesh and the
-// weights into clip.portable, after checking they are what clip.h says.
-void split_portable(Document& doc, size_t mesh_index, const std::string& weights_field, Clip& clip) {
-  const std::string path = "extras.oris_clip.portable_correctives";
-  const json* info = Document::member(*Document::member(doc.root(), "extras"), "oris_clip");
-  const json* pc = Document::member(*info, "portable_correctives");
+// Moves the portable corrective targets of nodes[node] (meshes[mesh_index].extras.oris_portable_correctives,
+// or for nodes[0] extras.oris_clip.portable_correctives) off the mesh and the weights into clip.portable,
+// after checking they are what clip.h says.
+void split_portable(Document& doc, size_t node, size_t mesh_index, const std::string& weights_field, int frame_count,
+                    ClipNode& clip) {
+  const std::string mpath = "meshes[" + std::to_string(mesh_index) + "]";
+  const json& mesh_json = doc.array("meshes").at(mesh_index);
+  const json* mesh_extras = Document::member(mesh_json, "extras");
+  const json* pc = mesh_extras && mesh_extras->is_object() ? Document::member(*mesh_extras, "oris_portable_correctives")
+                                                           : nullptr;
+  std::string path = mpath + ".extras.oris_portable_correctives";
+  if (!pc && node == 0) {  // nodes[0]: issue 5's place, the root extras
+    path = "extras.oris_clip.portable_correctives";
+    const json* info = Document::member(*Document::member(doc.root(), "extras"), "oris_clip");
+    pc = Document::member(*info, "portable_correctives");
+  }
   if (!pc) return;
   if (!pc->is_object()) doc.fail(path, "an object {first_target, targets, max_error_mm}");
   const size_t total = clip.mesh.target_count();
@@ -221,7 +231,6 @@ void split_portable(Document& doc, size_t mesh_index, const std::string& weights
                        std::to_string(count));
   ClipPortableCorrectives portable;
   portable.max_error_mm = millimetres_member(doc, *pc, "max_error_mm", path, false);
-  const std::string mpath = "meshes[" + std::to_string(mesh_index) + "]";
   for (size_t k = 0; k < count; ++k) {
     const std::string& name = clip.mesh.target_names[first + k];
     if (name != portable_target_name(k))
@@ -229,7 +238,7 @@ void split_portable(Document& doc, size_t mesh_index, const std::string& weights
                "\"" + portable_target_name(k) + "\" (portable corrective target " + std::to_string(k) + " of " + path +
                    "), found \"" + name + "\"");
   }
-  const size_t frames = static_cast<size_t>(clip.frame_count);
+  const size_t frames = static_cast<size_t>(frame_count);
   std::vector<float> shape_weights;
   shape_weights.reserve(frames * first);
   portable.weights.reserve(frames * count);
@@ -251,8 +260,7 @@ void split_portable(Document& doc, size_t mesh_index, const std::string& weights
 
   // Stored bytes of the portable targets' accessors, for `oris inspect`.
   std::set<size_t> counted;
-  const json& mesh = doc.array("meshes").at(mesh_index);
-  if (const json* primitives = Document::member(mesh, "primitives"); primitives && primitives->is_array())
+  if (const json* primitives = Document::member(mesh_json, "primitives"); primitives && primitives->is_array())
     for (const json& primitive : *primitives)
       if (const json* targets = Document::member(primitive, "targets"); targets && targets->is_array())
         for (size_t k = first; k < targets->size(); ++k)
@@ -267,7 +275,7 @@ void split_portable(Document& doc, size_t mesh_index, const std::string& weights
   clip.portable = std::move(portable);
 }
 
-void read_correctives(Document& doc, size_t node, Clip& clip) {
+void read_correctives(Document& doc, size_t node, int frame_count, ClipNode& clip) {
   const std::string npath = "nodes[" + std::to_string(node) + "]";
   const json* extensions = Document::member(doc.array("nodes")[node], "extensions");
   const json* ext = extensions ? Document::member(*extensions, kCorrectiveExtension) : nullptr;
@@ -305,7 +313,7 @@ void read_correctives(Document& doc, size_t node, Clip& clip) {
   correctives.codec = codec->get<std::string>();
   if (correctives.codec == kRawCodec) {
     correctives.deltas = read_floats(doc, doc.reference(*ext, "deltas", epath, "accessors"), epath + ".deltas",
-                                     kDeltasUse, static_cast<size_t>(clip.frame_count) * count,
+                                     kDeltasUse, static_cast<size_t>(frame_count) * count,
                                      "frame_count x #corrective vertices");
   } else {  // pca_residual: the stream's bufferView, parsed (every section and residual entry checked)
     const std::string sfield = epath + ".stream";
@@ -315,8 +323,8 @@ void read_correctives(Document& doc, size_t node, Clip& clip) {
     oris::CorrectiveStream stream;
     std::string error;
     if (!stream.parse(bytes.data, bytes.size, &error)) doc.fail(sfield, "a valid corrective stream: " + error);
-    if (stream.frame_count() != clip.frame_count)
-      doc.fail(sfield, "frame_count " + std::to_string(clip.frame_count) + " (extras.oris_clip.frame_count), found " +
+    if (stream.frame_count() != frame_count)
+      doc.fail(sfield, "frame_count " + std::to_string(frame_count) + " (extras.oris_clip.frame_count), found " +
                            std::to_string(stream.frame_count()));
     if (size_t(stream.vertex_count()) != count)
       doc.fail(sfield, "vertex_count " + std::to_string(count) + " (the count of " + vfield + "), found " +
@@ -328,22 +336,47 @@ void read_correctives(Document& doc, size_t node, Clip& clip) {
   clip.correctives = std::move(correctives);
 }
 
-Clip read_document(Document& doc, const std::string& node_name) {
-  Clip clip;
-  read_clip_extras(doc, clip);
-  const size_t animation = find_performance(doc);
-  const size_t node = select_node(doc, animation, node_name);
+// nodes[node] with its mesh, weights, portable targets and correctives.
+ClipNode read_node(Document& doc, size_t animation, size_t node, const Clip& clip) {
+  ClipNode out;
   const std::string npath = "nodes[" + std::to_string(node) + "]";
   const json& n = doc.array("nodes")[node];
   if (!n.is_object()) doc.fail(npath, "an object");
   const json* name = Document::member(n, "name");
-  clip.node_name = name && name->is_string() ? name->get<std::string>() : "";
+  out.node_name = name && name->is_string() ? name->get<std::string>() : "";
   const size_t mesh_index = doc.reference(n, "mesh", npath, "meshes");
-  clip.mesh = read_mesh_at(doc, mesh_index);
-  if (clip.mesh.target_count() == 0) doc.fail(npath + ".mesh", "a mesh with morph targets (the clip's weights)");
-  const std::string weights_field = read_weights(doc, animation, node, clip);
-  split_portable(doc, mesh_index, weights_field, clip);
-  read_correctives(doc, node, clip);
+  out.mesh = read_mesh_at(doc, mesh_index);
+  if (out.mesh.target_count() == 0) doc.fail(npath + ".mesh", "a mesh with morph targets (the clip's weights)");
+  const std::string weights_field = read_weights(doc, animation, node, clip, out);
+  split_portable(doc, node, mesh_index, weights_field, clip.frame_count, out);
+  read_correctives(doc, node, clip.frame_count, out);
+  return out;
+}
+
+Clip read_document(Document& doc, const std::string& node_name) {
+  Clip clip;
+  read_clip_extras(doc, clip);
+  const size_t animation = find_performance(doc);
+  const size_t first = select_node(doc, animation, node_name);
+  static_cast<ClipNode&>(clip) = read_node(doc, animation, first, clip);
+  if (!node_name.empty()) return clip;
+  // Every other node with a mesh that "performance" drives, in file order. Each has a mesh of its own
+  // (so a hostile file cannot make one mesh's bytes count many times).
+  const json& nodes = doc.array("nodes");
+  std::set<size_t> meshes = {doc.reference(nodes[first], "mesh", "nodes[" + std::to_string(first) + "]", "meshes")};
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    if (i == first || !nodes[i].is_object() || !Document::member(nodes[i], "mesh") ||
+        !weights_channel(doc, animation, i))
+      continue;
+    const std::string npath = "nodes[" + std::to_string(i) + "]";
+    if (!meshes.insert(doc.reference(nodes[i], "mesh", npath, "meshes")).second)
+      doc.fail(npath + ".mesh", "a mesh no other animated node uses");
+    ClipNode node = read_node(doc, animation, i, clip);
+    if (clip.find_node(node.node_name) >= 0)
+      doc.fail("nodes[" + std::to_string(i) + "].name",
+               "a name no other animated node has, found \"" + node.node_name + "\" twice");
+    clip.more_nodes.push_back(std::move(node));
+  }
   return clip;
 }
 

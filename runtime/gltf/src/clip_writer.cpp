@@ -85,9 +85,46 @@ void validate_portable(const ClipPortableCorrectives& p, size_t position_floats,
     fail("portable.max_error_mm", "a non-negative number of millimetres");
 }
 
-// The clip's own fields (the mesh is checked by append_rig_mesh). Returns the parsed provenance.
+// One node's fields (its mesh is checked by append_rig_mesh); `prefix` starts its field names ("" for
+// node 0, "nodes[1]." for the next).
+void validate_node(const ClipNode& node, size_t frames, const std::string& prefix) {
+  if (node.node_name.empty()) fail(prefix + "node_name", "a node name");
+  const size_t targets = node.mesh.target_count();
+  if (targets == 0) fail(prefix + "mesh.target_deltas", "at least one morph target for the weights animation");
+  if (node.weights.size() != frames * targets)
+    fail(prefix + "weights", std::to_string(frames * targets) + " values (frame_count x #targets), found " +
+                                 std::to_string(node.weights.size()));
+  if (!all_finite(node.weights)) fail(prefix + "weights", "finite values");
+  if (node.correctives) {
+    const std::vector<uint32_t>& vertices = node.correctives->vertices;
+    if (vertices.empty()) fail(prefix + "correctives.vertices", "at least one vertex (or no correctives)");
+    for (size_t i = 0; i < vertices.size(); ++i) {
+      if (vertices[i] >= node.mesh.vertex_count())
+        fail(prefix + "correctives.vertices[" + std::to_string(i) + "]",
+             "a vertex below the vertex count " + std::to_string(node.mesh.vertex_count()) + ", found " +
+                 std::to_string(vertices[i]));
+      if (i > 0 && vertices[i] <= vertices[i - 1])
+        fail(prefix + "correctives.vertices[" + std::to_string(i) + "]", "strictly increasing vertex indices");
+    }
+    try {
+      validate_codec(*node.correctives, frames);
+    } catch (const GltfError& e) {
+      throw GltfError("clip", prefix + e.field(), e.expected());
+    }
+  }
+  if (node.portable) {
+    try {
+      validate_portable(*node.portable, node.mesh.positions.size(), frames);
+    } catch (const GltfError& e) {
+      throw GltfError("clip", prefix + e.field(), e.expected());
+    }
+  }
+}
+
+std::string node_prefix(size_t k) { return k == 0 ? "" : "nodes[" + std::to_string(k) + "]."; }
+
+// The clip's own fields and every node's. Returns the parsed provenance.
 json validate(const Clip& clip) {
-  if (clip.node_name.empty()) fail("node_name", "a node name");
   if (!(std::isfinite(clip.fps) && clip.fps > 0)) fail("fps", "a positive number of samples per second");
   if (clip.frame_count < 1) fail("frame_count", "at least 1 sample, found " + std::to_string(clip.frame_count));
   if (clip.start_frame < clip.time_origin_frame)
@@ -95,27 +132,14 @@ json validate(const Clip& clip) {
                             " (glTF animation times are >= 0), found " + std::to_string(clip.start_frame));
   if (int64_t{clip.start_frame} + clip.frame_count - 1 > std::numeric_limits<int>::max())
     fail("frame_count", "a last frame that fits in an int");
-  const size_t targets = clip.mesh.target_count();
-  if (targets == 0) fail("mesh.target_deltas", "at least one morph target for the weights animation");
   const size_t frames = static_cast<size_t>(clip.frame_count);
-  if (clip.weights.size() != frames * targets)
-    fail("weights", std::to_string(frames * targets) + " values (frame_count x #targets), found " +
-                        std::to_string(clip.weights.size()));
-  if (!all_finite(clip.weights)) fail("weights", "finite values");
-  if (clip.correctives) {
-    const std::vector<uint32_t>& vertices = clip.correctives->vertices;
-    if (vertices.empty()) fail("correctives.vertices", "at least one vertex (or no correctives)");
-    for (size_t i = 0; i < vertices.size(); ++i) {
-      if (vertices[i] >= clip.mesh.vertex_count())
-        fail("correctives.vertices[" + std::to_string(i) + "]",
-             "a vertex below the vertex count " + std::to_string(clip.mesh.vertex_count()) + ", found " +
-                 std::to_string(vertices[i]));
-      if (i > 0 && vertices[i] <= vertices[i - 1])
-        fail("correctives.vertices[" + std::to_string(i) + "]", "strictly increasing vertex indices");
-    }
-    validate_codec(*clip.correctives, frames);
+  for (size_t k = 0; k < clip.node_count(); ++k) {
+    validate_node(clip.node(k), frames, node_prefix(k));
+    for (size_t j = 0; j < k; ++j)
+      if (clip.node(j).node_name == clip.node(k).node_name)
+        fail(node_prefix(k) + "node_name", "a name no other node has, found \"" + clip.node(k).node_name +
+                                               "\" twice");
   }
-  if (clip.portable) validate_portable(*clip.portable, clip.mesh.positions.size(), frames);
   json provenance = json::parse(clip.provenance_json, nullptr, /*allow_exceptions=*/false);
   if (provenance.is_discarded() || !provenance.is_object()) fail("provenance_json", "a JSON object");
   return provenance;
@@ -138,65 +162,70 @@ json scalar_accessor(size_t view, int component_type, size_t count) {
   return {{"bufferView", view}, {"componentType", component_type}, {"count", count}, {"type", "SCALAR"}};
 }
 
-}  // namespace
 
-std::string encode_clip_glb(const Clip& clip) {
-  json provenance = validate(clip);
-  const std::vector<float> times = sample_times(clip);
+// A node's portable targets as the layout describes them.
+json portable_info(const ClipNode& node) {
+  return {{"first_target", node.mesh.target_count()},
+          {"targets", node.portable->target_deltas.size()},
+          {"max_error_mm", node.portable->max_error_mm}};
+}
 
-  BinaryBuilder builder;
-  const size_t v = clip.mesh.vertex_count(), t = clip.mesh.target_count(), frames = times.size();
-  const size_t portable_targets = clip.portable ? clip.portable->target_deltas.size() : 0;
-  const size_t corrective_bytes = !clip.correctives ? 0
-                                  : clip.correctives->deltas.size() * 4 + clip.correctives->stream.size() +
-                                        clip.correctives->vertices.size() * 4;
-  builder.reserve(v * 12 * (2 + t + portable_targets) + clip.mesh.indices.size() * 4 + frames * 4 +
-                  frames * (t + portable_targets) * 4 + corrective_bytes +
-                  64 * (t + portable_targets + 8));  // one allocation, no regrowth
+// The bytes node k will take in the BIN chunk, for one allocation.
+size_t node_bytes(const ClipNode& node, size_t frames) {
+  const size_t v = node.mesh.vertex_count(), t = node.mesh.target_count();
+  const size_t portable_targets = node.portable ? node.portable->target_deltas.size() : 0;
+  const size_t corrective_bytes = !node.correctives ? 0
+                                  : node.correctives->deltas.size() * 4 + node.correctives->stream.size() +
+                                        node.correctives->vertices.size() * 4;
+  return v * 12 * (2 + t + portable_targets) + node.mesh.indices.size() * 4 + frames * (t + portable_targets) * 4 +
+         corrective_bytes + 64 * (t + portable_targets + 8);
+}
 
-  json accessors = json::array();
-  json mesh;
+// Appends node k's mesh as meshes[k] (the rig's targets, then the portable ones).
+void append_node_mesh(const ClipNode& node, size_t k, BinaryBuilder& builder, json& accessors, json& meshes) {
+  const size_t portable_targets = node.portable ? node.portable->target_deltas.size() : 0;
   std::vector<std::string> portable_names;
   std::vector<ExtraTarget> extra_targets;
-  for (size_t k = 0; k < portable_targets; ++k) portable_names.push_back(portable_target_name(k));
-  for (size_t k = 0; k < portable_targets; ++k)
-    extra_targets.push_back({&portable_names[k], &clip.portable->target_deltas[k]});
+  for (size_t p = 0; p < portable_targets; ++p) portable_names.push_back(portable_target_name(p));
+  for (size_t p = 0; p < portable_targets; ++p)
+    extra_targets.push_back({&portable_names[p], &node.portable->target_deltas[p]});
+  json mesh;
   try {
-    mesh = append_rig_mesh(clip.mesh, {}, builder, accessors, extra_targets);
+    mesh = append_rig_mesh(node.mesh, {}, builder, accessors, extra_targets);
   } catch (const GltfError& e) {
-    throw GltfError("clip", "mesh." + e.field(), e.expected());
+    throw GltfError("clip", node_prefix(k) + "mesh." + e.field(), e.expected());
   }
-  mesh["name"] = clip.node_name;
+  mesh["name"] = node.node_name;
   mesh["extras"]["oris_unit_m"] = 1;
+  if (k > 0 && node.portable) mesh["extras"]["oris_portable_correctives"] = portable_info(node);
+  meshes.push_back(std::move(mesh));
+}
 
-  // The weights animation: per frame the shapes' weights, then the portable targets'.
+// Appends node k's weights output accessor (the sampler's output, returned) and its corrective
+// extension; returns the glTF node.
+json append_node_animation(const ClipNode& node, size_t k, size_t frames, BinaryBuilder& builder, json& accessors,
+                           size_t& output_index) {
+  const size_t t = node.mesh.target_count();
+  const size_t portable_targets = node.portable ? node.portable->target_deltas.size() : 0;
+  // The weights: per frame the shapes' weights, then the portable targets'.
   std::vector<float> weights;
-  const std::vector<float>* output = &clip.weights;
-  if (clip.portable) {
+  const std::vector<float>* output = &node.weights;
+  if (node.portable) {
     weights.reserve(frames * (t + portable_targets));
     for (size_t f = 0; f < frames; ++f) {
-      weights.insert(weights.end(), clip.weights.begin() + long(f * t), clip.weights.begin() + long((f + 1) * t));
-      const auto portable = clip.portable->weights.begin() + long(f * portable_targets);
+      weights.insert(weights.end(), node.weights.begin() + long(f * t), node.weights.begin() + long((f + 1) * t));
+      const auto portable = node.portable->weights.begin() + long(f * portable_targets);
       weights.insert(weights.end(), portable, portable + long(portable_targets));
     }
     output = &weights;
   }
-  json input = scalar_accessor(builder.add_view(times.data(), times.size() * 4, 0), kFloat, frames);
-  input["min"] = {times.front()};
-  input["max"] = {times.back()};
-  const size_t input_index = accessors.size();
-  accessors.push_back(std::move(input));
-  const size_t output_index = accessors.size();
+  output_index = accessors.size();
   accessors.push_back(
       scalar_accessor(builder.add_view(output->data(), output->size() * 4, 0), kFloat, output->size()));
-  const json animation = {
-      {"name", "performance"},
-      {"channels", json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}})},
-      {"samplers", json::array({{{"input", input_index}, {"output", output_index}, {"interpolation", "LINEAR"}}})}};
 
-  json node = {{"name", clip.node_name}, {"mesh", 0}};
-  if (clip.correctives) {
-    const ClipCorrectives& c = *clip.correctives;
+  json gltf_node = {{"name", node.node_name}, {"mesh", k}};
+  if (node.correctives) {
+    const ClipCorrectives& c = *node.correctives;
     const size_t vertices_index = accessors.size();
     json vertices = scalar_accessor(builder.add_view(c.vertices.data(), c.vertices.size() * 4, 0), kUnsignedInt,
                                     c.vertices.size());
@@ -215,15 +244,55 @@ std::string encode_clip_glb(const Clip& clip) {
       extension["tolerance_mm"] = c.tolerance_mm;
       extension["max_error_mm"] = c.max_error_mm;
     }
-    node["extensions"][kCorrectiveExtension] = std::move(extension);
+    gltf_node["extensions"][kCorrectiveExtension] = std::move(extension);
   }
+  return gltf_node;
+}
+
+}  // namespace
+
+std::string encode_clip_glb(const Clip& clip) {
+  json provenance = validate(clip);
+  const std::vector<float> times = sample_times(clip);
+  const size_t frames = times.size(), node_count = clip.node_count();
+
+  BinaryBuilder builder;
+  size_t bytes = frames * 4;
+  for (size_t k = 0; k < node_count; ++k) bytes += node_bytes(clip.node(k), frames);
+  builder.reserve(bytes);  // one allocation, no regrowth
+
+  // Issue 5's order for node 0 (its mesh, the shared times, its weights, its correctives), then each
+  // further node's mesh, weights and correctives.
+  json accessors = json::array(), meshes = json::array(), nodes = json::array(), channels = json::array(),
+       samplers = json::array(), scene_nodes = json::array();
+  size_t input_index = 0;
+  bool any_correctives = false;
+  for (size_t k = 0; k < node_count; ++k) {
+    const ClipNode& node = clip.node(k);
+    append_node_mesh(node, k, builder, accessors, meshes);
+    if (k == 0) {
+      json input = scalar_accessor(builder.add_view(times.data(), times.size() * 4, 0), kFloat, frames);
+      input["min"] = {times.front()};
+      input["max"] = {times.back()};
+      input_index = accessors.size();
+      accessors.push_back(std::move(input));
+    }
+    size_t output_index = 0;
+    nodes.push_back(append_node_animation(node, k, frames, builder, accessors, output_index));
+    channels.push_back({{"sampler", k}, {"target", {{"node", k}, {"path", "weights"}}}});
+    samplers.push_back({{"input", input_index}, {"output", output_index}, {"interpolation", "LINEAR"}});
+    scene_nodes.push_back(k);
+    any_correctives = any_correctives || node.correctives.has_value();
+  }
+  const json animation = {
+      {"name", "performance"}, {"channels", std::move(channels)}, {"samplers", std::move(samplers)}};
 
   json document = {
       {"asset", {{"version", "2.0"}, {"generator", "oris"}}},
       {"scene", 0},
-      {"scenes", json::array({{{"nodes", {0}}}})},
-      {"nodes", json::array({std::move(node)})},
-      {"meshes", json::array({std::move(mesh)})},
+      {"scenes", json::array({{{"nodes", std::move(scene_nodes)}}})},
+      {"nodes", std::move(nodes)},
+      {"meshes", std::move(meshes)},
       {"animations", json::array({animation})},
       {"accessors", std::move(accessors)},
       {"extras",
@@ -236,10 +305,8 @@ std::string encode_clip_glb(const Clip& clip) {
           {"unit_m", 1},
           {"provenance", std::move(provenance)}}}}},
   };
-  if (clip.portable)
-    document["extras"]["oris_clip"]["portable_correctives"] = {
-        {"first_target", t}, {"targets", portable_targets}, {"max_error_mm", clip.portable->max_error_mm}};
-  if (clip.correctives) document["extensionsUsed"] = json::array({kCorrectiveExtension});
+  if (clip.portable) document["extras"]["oris_clip"]["portable_correctives"] = portable_info(clip);
+  if (any_correctives) document["extensionsUsed"] = json::array({kCorrectiveExtension});
   return assemble_glb(std::move(document), builder, "clip");
 }
 

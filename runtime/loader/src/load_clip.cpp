@@ -1,9 +1,8 @@
 // load_clip: oris_gltf's checked clip reader -> runtime::ClipData -> runtime::Clip::create.
 //
-// Today read_clip selects one node (the one carrying ORIS_corrective_deltas, else the first mesh node
-// the animation "performance" drives: "actor"); node_data() converts one gltf::Clip into one runtime
-// node, so a second node ("creature", once retargeting writes it) is one more read_clip with its name
-// and one more push_back in clip_data().
+// read_clip reads every node the animation "performance" drives (the actor first, then "creature" when
+// `oris retarget` wrote one); node_data() converts each gltf::ClipNode into one runtime node, in that
+// order, all sharing the clip's timing.
 //
 // The weight track: read_clip returns one weight row per sample (LINEAR or STEP samplers, times checked
 // against the clip's sample times) and does not say which interpolation the sampler had, so the track
@@ -55,7 +54,8 @@ oris::runtime::NodeCorrectives node_correctives(const oris::gltf::ClipCorrective
   return out;
 }
 
-oris::runtime::NodeData node_data(oris::gltf::Clip&& clip, const std::string& path) {
+oris::runtime::NodeData node_data(oris::gltf::ClipNode&& clip, const oris::gltf::Clip& timing,
+                                  const std::string& path) {
   oris::runtime::NodeData node;
   node.name = clip.node_name;
   node.positions = std::move(clip.mesh.positions);
@@ -64,23 +64,24 @@ oris::runtime::NodeData node_data(oris::gltf::Clip&& clip, const std::string& pa
   node.targets = oris::runtime::sparse_morph_targets(std::move(clip.mesh.target_names), clip.mesh.target_deltas);
   clip.mesh.target_deltas.clear();
   node.weights.interpolation = oris::runtime::Interpolation::kLinear;  // see the top of this file
-  node.weights.times.reserve(size_t(clip.frame_count > 0 ? clip.frame_count : 0));
-  for (int i = 0; i < clip.frame_count; ++i) node.weights.times.push_back(sample_time(clip, i));
+  node.weights.times.reserve(size_t(timing.frame_count > 0 ? timing.frame_count : 0));
+  for (int i = 0; i < timing.frame_count; ++i) node.weights.times.push_back(sample_time(timing, i));
   node.weights.values = std::move(clip.weights);
   if (clip.correctives) node.correctives = node_correctives(*clip.correctives, path, node.name);
   return node;
 }
 
 oris::runtime::ClipData clip_data(const std::string& bytes, const std::string& path) {
-  oris::gltf::Clip actor = oris::gltf::read_clip_from_memory(bytes, path);
+  oris::gltf::Clip clip = oris::gltf::read_clip_from_memory(bytes, path);
   oris::runtime::ClipData data;
-  data.fps = actor.fps;
-  data.time_origin_frame = actor.time_origin_frame;
-  data.start_frame = actor.start_frame;
-  data.frame_count = actor.frame_count;
-  // One node per driven mesh node; a "creature" node will be read_clip_from_memory(bytes, path,
-  // "creature") pushed here too (it shares the clip's timing).
-  data.nodes.push_back(node_data(std::move(actor), path));
+  data.fps = clip.fps;
+  data.time_origin_frame = clip.time_origin_frame;
+  data.start_frame = clip.start_frame;
+  data.frame_count = clip.frame_count;
+  // One runtime node per driven mesh node, in read_clip's order (the actor first).
+  data.nodes.reserve(clip.node_count());
+  data.nodes.push_back(node_data(std::move(static_cast<oris::gltf::ClipNode&>(clip)), clip, path));
+  for (oris::gltf::ClipNode& node : clip.more_nodes) data.nodes.push_back(node_data(std::move(node), clip, path));
   return data;
 }
 

@@ -1,6 +1,6 @@
 // oris_runtime_gltf: a performance clip .glb (runtime/gltf/include/oris/gltf/clip.h) loaded into the
 // runtime's immutable playback data (sdk/include/oris/runtime/clip.h). Every node of the clip that the
-// animation "performance" drives ("actor", and "creature" once retargeting writes one) becomes a
+// animation "performance" drives ("actor", and "creature" when `oris retarget` wrote one) becomes a
 // runtime node: its neutral, triangles, the rig's shapes as sparse morph targets, its weight track
 // (STEP, LINEAR or CUBICSPLINE) and its exact correctives (codec "pca_residual" or "raw"); the
 // portable corrective targets are left out (the exact stream replaces them).
