@@ -9,6 +9,7 @@ file(GLOB ORIS_RENDER_SOURCES CONFIGURE_DEPENDS render/src/*.cpp)
 add_library(oris_render STATIC ${ORIS_RENDER_SOURCES})
 target_include_directories(oris_render PUBLIC render/include PRIVATE ${OSMESA_INCLUDE_DIR} ${STB_INCLUDE_DIR})
 target_link_libraries(oris_render PUBLIC Eigen3::Eigen PRIVATE oris_importer ${OSMESA_LIBRARY})
+target_link_libraries(oris_render PUBLIC oris_runtime)  # gpu_morph_renderer.h: the runtime's GPU layout
 
 # oris: the command line (spec/cli.md).
 add_library(oris_cli_args STATIC cli/arg_parser.cpp)

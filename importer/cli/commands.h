@@ -20,8 +20,4 @@ int run_bake(int argc, char** argv);
 int run_render(int argc, char** argv);
 int run_inspect(int argc, char** argv);
 
-// For a subcommand that is not built yet: prints its contract usage and which issue builds it, and
-// returns 2 (0 for --help). It never pretends to work.
-int not_built(int argc, char** argv, const char* command, const char* usage, const char* issue);
-
 }  // namespace oris::cli

@@ -400,4 +400,8 @@ void OffscreenContext::render_depth(const MeshVertices& vertices, const MeshTria
   s.read_depth(camera, out);
 }
 
+void OffscreenContext::bind_framebuffer(int width, int height) { state_->bind(width, height); }
+
+void OffscreenContext::make_current() { state_->make_current(); }
+
 }  // namespace oris::render

@@ -79,6 +79,13 @@ class OffscreenContext {
   void render_depth(const MeshVertices& vertices, const MeshTriangles& triangles, const PinholeCamera& camera,
                     DepthImage& out);
 
+  // For renderers that make their own GL calls on this context (gpu_morph_renderer.h): makes it current
+  // on this thread with its width x height framebuffer bound (reallocated only when the size changes)
+  // and the default render state the renders above start from. Throws RenderError as they do.
+  void bind_framebuffer(int width, int height);
+  // Makes the context current on this thread, leaving the framebuffer and state as they are.
+  void make_current();
+
  private:
   struct State;
   std::unique_ptr<State> state_;
