@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "arg_parser.h"
+#include "interrupt.h"
 #include "clip_corrective_encoding.h"
 #include "clip_file.h"
 #include "commands.h"
@@ -114,6 +115,7 @@ int run_solve(int argc, char** argv) {
   if (!args.parse(argc, argv)) return 0;
 
   const auto start = std::chrono::steady_clock::now();
+  InterruptWatch interrupt_watch;  // Ctrl-C or SIGTERM: stop between frames, write nothing, exit 130
   const std::string rig_path = args.get("rig"), capture_path = args.get("capture"), out_path = args.get("out");
   const bool quiet = args.has("quiet");
   SolveOptions options;
@@ -190,6 +192,7 @@ int run_solve(int argc, char** argv) {
 
   ShotSolver solver(rig, desc, capture, options, capture_path);
   const double setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  throw_if_interrupted("oris solve", "during setup, before the first frame");
 
   const auto shapes = static_cast<size_t>(rig.shape_count());
   const size_t corrective_count = solver.corrective_vertices().size();
@@ -214,6 +217,10 @@ int run_solve(int argc, char** argv) {
     pc2 = std::make_unique<Pc2Writer>(args.get("pc2"), rig.vertex_count(), frame_count, static_cast<float>(first));
   SolveReport report(capture, solver, rig_path, capture_path);
 
+  int last_done = -1;                // the last frame solved, for the interrupted message
+  const auto progress_text = [&] {
+    return last_done < 0 ? std::string("no frame was solved") : "the last frame solved was " + std::to_string(last_done);
+  };
   {
     Progress progress("solve", last - solve_from + 1, quiet);
     ShotState state;
@@ -231,6 +238,8 @@ int run_solve(int argc, char** argv) {
           if (pc2) pc2->add_sample(f.mesh, desc.unit_m);
           report.add(f);
           progress.advance(1);
+          last_done = f.frame;
+          throw_if_interrupted("oris solve", progress_text());
         },
         first);
     progress.advance(first - solve_from);
@@ -244,6 +253,7 @@ int run_solve(int argc, char** argv) {
     }
     report.set_corrective_options(corrective_options_json(codec));
   }
+  throw_if_interrupted("oris solve", progress_text());
   nlohmann::ordered_json provenance = report.provenance();
   provenance["pre_roll"] = first - solve_from;
   clip.provenance_json = provenance.dump();

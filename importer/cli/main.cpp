@@ -6,6 +6,7 @@
 
 #include "arg_parser.h"
 #include "commands.h"
+#include "interrupt.h"
 #include "oris/importer/input_error.h"
 
 namespace {
@@ -71,6 +72,9 @@ int main(int argc, char** argv) {
     } catch (const oris::cli::UsageError& e) {
       std::fprintf(stderr, "%s\n", e.what());
       return 2;
+    } catch (const oris::cli::Interrupted& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      return 130;  // 128 + SIGINT, what shells report for an interrupted command
     } catch (const oris::InputError& e) {
       std::fprintf(stderr, "error: %s\n", e.what());
       return 1;

@@ -44,8 +44,8 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
     std::ofstream out(file.temp_path(), std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path, "", std::string("could not be created: ") + std::strerror(errno));
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) throw InputError(path, "", "could not be written (disk full?)");
+    out.close();  // a full disk may only show when the last block is written
+    if (!out) throw InputError(path, "", std::string("could not be written (disk full?): ") + std::strerror(errno));
   }
   file.commit();
 }

@@ -230,6 +230,9 @@ void Pc2Writer::add_sample(const float* xyz_m) {
   buffer_.clear();
   append_floats(buffer_, xyz_m, n);
   out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+  if (!out_)  // fail at the frame the disk filled, not at the end of a long solve
+    throw InputError(file_.path(), "samples[" + std::to_string(samples_added_) + "]",
+                     std::string("could not be written (disk full?): ") + std::strerror(errno));
   ++samples_added_;
 }
 
@@ -248,9 +251,8 @@ void Pc2Writer::commit() {
   if (samples_added_ != sample_count_)
     throw InputError(file_.path(), "samples",
                      "expected " + std::to_string(sample_count_) + " samples, got " + std::to_string(samples_added_));
-  out_.flush();
-  if (!out_) throw InputError(file_.path(), "", "could not be written (disk full?)");
-  out_.close();
+  out_.close();  // flushes: a full disk may only show with the last block
+  if (!out_) throw InputError(file_.path(), "", std::string("could not be written (disk full?): ") + std::strerror(errno));
   file_.commit();
 }
 
