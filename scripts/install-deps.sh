@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libtinygltf-dev libdraco-dev nlohmann-json3-dev libstb-dev
   libglfw3-dev libosmesa6-dev libimgui-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  slurm-wlm munge jq
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -43,7 +43,7 @@ file(GLOB ORIS_DATA_TEST_SOURCES CONFIGURE_DEPENDS data/*.cpp)
 if(ORIS_DATA_TEST_SOURCES)
   add_executable(oris_data_tests ${ORIS_DATA_TEST_SOURCES})
   target_include_directories(oris_data_tests PRIVATE support)
-  target_link_libraries(oris_data_tests PRIVATE oris_synth oris_importer oris_render oris_gltf nlohmann_json::nlohmann_json
+  target_link_libraries(oris_data_tests PRIVATE oris_synth oris_importer oris_render oris_gltf oris_runtime_gltf nlohmann_json::nlohmann_json
                         GTest::gtest GTest::gtest_main)
   target_compile_definitions(oris_data_tests PRIVATE ORIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_property(TARGET oris_data_tests PROPERTY CROSSCOMPILING_EMULATOR ${ORIS_TEST_LAUNCHER})
@@ -57,6 +57,9 @@ file(GLOB ORIS_CLI_TEST_FILES CONFIGURE_DEPENDS cmake/*.cmake)
 foreach(f ${ORIS_CLI_TEST_FILES})
   include(${f})
 endforeach()
+
+# The render-farm tests: a real single-node Slurm cluster on loopback (tests/farm/farm.cmake).
+include(farm/farm.cmake)
 
 # libFuzzer targets (clang; docs/fuzzing.md). The unit tests replay their corpus without them.
 option(ORIS_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
