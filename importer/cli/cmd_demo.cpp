@@ -1,5 +1,6 @@
 // `oris demo [--out DIR]`: the whole pipeline that exists so far, on the built-in procedural rig,
 // run through the same subcommands a user would call, then a list of where everything is.
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +9,7 @@
 
 #include "arg_parser.h"
 #include "commands.h"
+#include "oris/importer/overrides_io.h"
 
 namespace oris::cli {
 
@@ -27,6 +29,27 @@ int run_step(const char* title, int (*command)(int, char**), std::vector<std::st
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("   (%.2f s)\n", s);
   return rc;
+}
+
+// A small animator layer for the demo's override render: the jaw held shut over the speech, a smile
+// added (spec/formats.md "Animator overrides").
+void write_demo_overrides(const std::string& path) {
+  Overrides o;
+  OverrideLayer layer;
+  layer.name = "demo: hold the jaw, add a smile";
+  WeightOverride jaw;
+  jaw.target = "jawOpen";
+  jaw.mode = OverrideMode::kMultiply;
+  jaw.value = 0.2;
+  jaw.frames = std::array<int, 2>{60, 90};
+  jaw.fade = {3, 0};
+  WeightOverride smile;
+  smile.target = "mouthSmile_L";
+  smile.mode = OverrideMode::kAdd;
+  smile.value = 0.6;
+  layer.overrides = {jaw, smile};
+  o.layers.push_back(layer);
+  write_overrides(o, path);
 }
 
 }  // namespace
@@ -55,6 +78,9 @@ int run_demo(int argc, char** argv) {
   const std::string creature = (out / "creature.glb").string();
   const std::string creature_rig = (out / "creature.rig.json").string();
   const std::string creature_front = (out / "creature-front.png").string();
+  const std::string both = (out / "performance-creature.glb").string();
+  const std::string creature_baked = (out / "creature-baked.pc2").string();
+  const std::string overrides = (out / "overrides.json").string();
 
   if (int rc = run_step("build the procedural face rig", run_rig_procedural, {"procedural", "--out", glb})) return rc;
   if (int rc = run_step("annotate it", run_rig_annotate, {"annotate", glb, "--preset", "procedural", "--out", rig}))
@@ -97,6 +123,31 @@ int run_demo(int argc, char** argv) {
   if (int rc = run_step("render the creature", run_rig_preview,
                         {"preview", creature_rig, "--out", creature_front, "--view", "front"}))
     return rc;
+  if (int rc = run_step("retarget the clip: weights copied, correctives transferred, lip-sync deformer", run_retarget,
+                        {"retarget", "--clip", clip, "--creature", creature, "--out", both, "--rig", rig}))
+    return rc;
+  if (int rc = run_step("what the retargeted clip holds (nodes actor and creature)", run_inspect, {"inspect", both}))
+    return rc;
+  if (int rc = run_step("bake the creature through the runtime", run_bake,
+                        {"bake", both, "--node", "creature", "--pc2", creature_baked}))
+    return rc;
+  // Frame 66 is mid-speech (the jaw open on a syllable), frame 36 mid-smile.
+  write_demo_overrides(overrides);
+  for (const char* node : {"actor", "creature"})
+    for (const char* frame : {"36", "66"})
+      for (const char* view : {"front", "mouth"}) {
+        const std::string png = (out / (std::string(node) + "-" + frame + "-" + view + ".png")).string();
+        const std::string title = std::string("render the ") + node + " at frame " + frame + ", " + view +
+                                  " (runtime GPU path, OSMesa)";
+        if (int rc = run_step(title.c_str(), run_render,
+                              {"render", both, "--node", node, "--frame", frame, "--camera", view, "--out", png,
+                               "--size", "384x384"}))
+          return rc;
+      }
+  if (int rc = run_step("render the actor at frame 66 with animator overrides (jaw x 0.2 from frame 60, smile added)", run_render,
+                        {"render", both, "--node", "actor", "--frame", "66", "--camera", "front", "--overrides",
+                         overrides, "--out", (out / "actor-66-overrides.png").string(), "--size", "384x384"}))
+    return rc;
 
   std::printf("\nDone. In %s:\n", out.string().c_str());
   std::printf("  %-34s the procedural face rig (glTF 2.0, morph targets)\n", "procedural.glb");
@@ -115,8 +166,11 @@ int run_demo(int argc, char** argv) {
   std::printf("  %-34s both against the uncompressed solve, mm\n", "bake-vs-solve.json, portable-vs-solve.json");
   std::printf("  %-34s the wide-mouth creature rig (same topology) and its description\n", "creature.glb, .rig.json");
   std::printf("  %-34s the creature, front view\n", "creature-front.png");
-  std::printf("\nNot built yet: the runtime's C API, GPU path and CMake package (issue 6), `oris retarget` and\n"
-              "the lip-sync deformer (issue 7), the viewer (issue 8).\n");
+  std::printf("  %-34s one clip, nodes actor and creature (lip-sync deformer applied)\n", "performance-creature.glb");
+  std::printf("  %-34s every creature frame, baked by the runtime\n", "creature-baked.pc2");
+  std::printf("  %-34s actor and creature at frames 36 and 66, front and mouth\n", "{actor,creature}-{36,66}-*.png");
+  std::printf("  %-34s animator overrides, and frame 66 rendered with them\n", "overrides.json, actor-66-overrides.png");
+  std::printf("\nNot built yet: the viewer (issue 8).\n");
   return 0;
 }
 

@@ -574,6 +574,25 @@ TEST(CliSolve, DemoWritesTheSolveAndItsMetrics) {
   EXPECT_GT(face_mean_mm, 0.0);  // noisy markers: not a copy of the truth
   EXPECT_LT(face_mean_mm, 1.0);  // the procedural rig solved in its own subspace
   EXPECT_EQ(slurp(dir / "error-per-frame.png").substr(1, 3), "PNG");
+
+  // Retargeted: one clip with both nodes, the creature's own mesh and the actor's weights.
+  const oris::gltf::Clip both = oris::gltf::read_clip((dir / "performance-creature.glb").string());
+  ASSERT_EQ(both.node_count(), 2u);
+  EXPECT_EQ(both.node(0).node_name, "actor");
+  EXPECT_EQ(both.node(1).node_name, "creature");
+  EXPECT_EQ(both.node(1).weights, clip.weights);
+  EXPECT_NE(both.node(1).mesh.positions, clip.mesh.positions);
+  EXPECT_EQ(oris::read_point_cache((dir / "creature-baked.pc2").string()).sample_count, 90);
+  // The renders: actor and creature differ, the speech frame differs from the smile, and the
+  // override changes the picture.
+  for (const char* node : {"actor", "creature"})
+    for (const char* frame : {"36", "66"})
+      for (const char* view : {"front", "mouth"})
+        EXPECT_EQ(slurp(dir / (std::string(node) + "-" + frame + "-" + view + ".png")).substr(1, 3), "PNG")
+            << node << " " << frame << " " << view;
+  EXPECT_NE(slurp(dir / "actor-66-front.png"), slurp(dir / "creature-66-front.png"));
+  EXPECT_NE(slurp(dir / "actor-36-front.png"), slurp(dir / "actor-66-front.png"));
+  EXPECT_NE(slurp(dir / "actor-66-front.png"), slurp(dir / "actor-66-overrides.png"));
   fs::remove_all(dir);
 }
 
