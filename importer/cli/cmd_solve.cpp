@@ -12,6 +12,8 @@
 #include <thread>
 #include <vector>
 
+#include <unistd.h>
+
 #include "arg_parser.h"
 #include "interrupt.h"
 #include "clip_corrective_encoding.h"
@@ -58,6 +60,24 @@ std::vector<std::string> holdout_names(const std::string& value, const RigDescri
   std::vector<std::string> names;
   for (long i = 0; i < k; ++i) names.push_back(desc.markers[static_cast<size_t>(i * n / k + n / (2 * k))].name);
   return names;
+}
+
+// The solve keeps every frame's weights (float in the clip, double in the CSV table) and raw
+// corrective (#C x 3 floats) until it writes the clip. A frame range that cannot fit in this machine's
+// memory (a hostile frame_count such as 10^9) is refused before anything is allocated, naming the field.
+void require_shot_fits_in_memory(const std::string& capture_path, bool chunked, int frame_count, size_t shapes,
+                                 size_t corrective_vertices) {
+  const double bytes = static_cast<double>(frame_count) *
+                       (static_cast<double>(shapes) * 12.0 + static_cast<double>(corrective_vertices) * 12.0);
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page_size = ::sysconf(_SC_PAGESIZE);
+  const double memory = pages > 0 && page_size > 0 ? static_cast<double>(pages) * static_cast<double>(page_size) : 0.0;
+  if (memory <= 0.0 || bytes <= 0.5 * memory) return;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "expected a frame range whose weights and correctives fit in memory: %d frames need %.1f GB, "
+                "this machine has %.1f GB; solve it in chunks with --frames A-B and join them with oris merge",
+                frame_count, bytes / 1e9, memory / 1e9);
+  throw InputError(chunked ? "options" : capture_path, chunked ? "--frames" : "frame_count", text);
 }
 
 }  // namespace
@@ -196,6 +216,8 @@ int run_solve(int argc, char** argv) {
 
   const auto shapes = static_cast<size_t>(rig.shape_count());
   const size_t corrective_count = solver.corrective_vertices().size();
+  require_shot_fits_in_memory(capture_path, args.has("frames"), frame_count, shapes,
+                              options.correctives ? corrective_count : 0);
   gltf::Clip clip;
   clip.mesh = rig_gltf_mesh(rig, desc.unit_m, "actor", rig_path);  // metres
   clip.mesh.unit_m = 1.0;

@@ -1,7 +1,7 @@
 // `oris solve` interrupted or out of disk (issue 9, spec/cli.md): SIGINT or SIGTERM in the middle of a
 // solve exits 130, says which frame was the last one solved and leaves no output and no temporary file;
 // a disk that fills (a file-size limit, RLIMIT_FSIZE) is a clear error (exit 1) naming the file, and
-// also leaves nothing behind.
+// also leaves nothing behind; a capture claiming 10^9 frames is refused before anything is allocated.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -10,6 +10,8 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -140,6 +142,22 @@ TEST(CliInterrupt, UnwritableOutputFolderIsAClearError) {
   EXPECT_EQ(run.exit_code, 1) << run.err;
   EXPECT_NE(run.err.find(out.string()), std::string::npos) << run.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CliInterrupt, HostileFrameCountIsRefusedBeforeAllocating) {
+  const fs::path out = oris::test::fresh_temp_dir("cli_interrupt_hostile");
+  nlohmann::json capture = nlohmann::json::parse(oris::test::slurp(shot().capture));
+  capture["frame_count"] = 1000000000;  // 10^9 frames: about 1 TB of weights and correctives
+  capture["frames"] = nlohmann::json::array({capture["frames"][0]});
+  const fs::path hostile = out / "hostile.capture.json";
+  std::ofstream(hostile) << capture.dump();
+  const auto run = oris::test::run_oris({"solve", "--rig", shot().rig.string(), "--capture", hostile.string(), "--out",
+                                         (out / "clip.glb").string(), "--pc2", (out / "solved.pc2").string()});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_NE(run.err.find(hostile.string()), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("frame_count"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("1000000000 frames need"), std::string::npos) << run.err;
+  EXPECT_EQ(files_in(out), std::vector<std::string>{"hostile.capture.json"});
 }
 
 }  // namespace
