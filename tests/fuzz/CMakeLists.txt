@@ -1,4 +1,4 @@
-# libFuzzer targets (clang only): oris_fuzz_corrective_stream, oris_fuzz_load_clip. The sources under test are compiled into the
+# libFuzzer targets (clang only): oris_fuzz_corrective_stream, oris_fuzz_load_clip and the importer readers. The sources under test are compiled into the
 # target with the fuzzer's coverage instrumentation (not linked from oris_runtime, which is uninstrumented).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "ORIS_BUILD_FUZZERS needs clang (CC=clang CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
@@ -20,3 +20,25 @@ target_compile_definitions(oris_fuzz_load_clip PRIVATE ORIS_VERSION_STRING="${PR
 target_link_libraries(oris_fuzz_load_clip PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 target_compile_options(oris_fuzz_load_clip PRIVATE ${ORIS_FUZZ_FLAGS})
 target_link_options(oris_fuzz_load_clip PRIVATE ${ORIS_FUZZ_FLAGS})
+
+# oris_fuzz_{rig_description,capture,point_cache,overrides}: the importer's file readers, compiled in with
+# the instrumentation (oris_fuzz_importer_readers_lib: the readers and what they need, no solver).
+set(ORIS_FUZZ_READER_SOURCES capture_io.cpp point_cache_io.cpp rig_description_io.cpp overrides_io.cpp json_fields.cpp
+    atomic_file.cpp)
+list(TRANSFORM ORIS_FUZZ_READER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/importer/src/)
+list(APPEND ORIS_FUZZ_READER_SOURCES ${PROJECT_SOURCE_DIR}/runtime/src/overrides.cpp)  # override_mode_name
+add_library(oris_fuzz_importer_readers_lib STATIC ${ORIS_FUZZ_READER_SOURCES})
+target_include_directories(oris_fuzz_importer_readers_lib PUBLIC ${PROJECT_SOURCE_DIR}/importer/include
+                           ${PROJECT_SOURCE_DIR}/sdk/include PRIVATE ${PROJECT_SOURCE_DIR}/importer/src)
+target_link_libraries(oris_fuzz_importer_readers_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_options(oris_fuzz_importer_readers_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                       -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+set(ORIS_FUZZ_READER_NAMES rig_description capture point_cache overrides)
+foreach(index RANGE 3)
+  list(GET ORIS_FUZZ_READER_NAMES ${index} name)
+  add_executable(oris_fuzz_${name} importer_readers_fuzz.cpp)
+  target_compile_definitions(oris_fuzz_${name} PRIVATE ORIS_FUZZ_READER=${index})
+  target_link_libraries(oris_fuzz_${name} PRIVATE oris_fuzz_importer_readers_lib)
+  target_compile_options(oris_fuzz_${name} PRIVATE ${ORIS_FUZZ_FLAGS})
+  target_link_options(oris_fuzz_${name} PRIVATE ${ORIS_FUZZ_FLAGS})
+endforeach()

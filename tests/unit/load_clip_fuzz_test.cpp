@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "../fuzz/fuzz_load_clip.h"
+#include "byte_mutation.h"
 
 namespace oris {
 namespace {
@@ -48,26 +49,7 @@ TEST(LoadClipFuzz, DeterministicMutationsPassTheFuzzBody) {
   std::mt19937 rng(7);
   int failures = 0;
   for (int trial = 0; trial < 3000 && failures < 5; ++trial) {
-    std::string bytes = seeds[rng() % seeds.size()];
-    const int edits = 1 + int(rng() % 4);
-    for (int e = 0; e < edits; ++e) {
-      const size_t at = bytes.empty() ? 0 : rng() % bytes.size();
-      switch (rng() % 5) {
-        case 0:
-          if (!bytes.empty()) bytes[at] = char(rng() & 0xFF);
-          break;
-        case 1: bytes.insert(bytes.begin() + std::ptrdiff_t(at), char(rng() & 0xFF)); break;
-        case 2:
-          if (!bytes.empty()) bytes.erase(at, 1 + rng() % 8);
-          break;
-        case 3: bytes.resize(at); break;
-        default: {
-          const std::string& other = seeds[rng() % seeds.size()];
-          bytes = bytes.substr(0, at) + other.substr(std::min(other.size(), at));
-          break;
-        }
-      }
-    }
+    const std::string bytes = test::mutated_seed(seeds, rng);
     const std::string problem = check(bytes);
     if (!problem.empty()) {
       ++failures;
