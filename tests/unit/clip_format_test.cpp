@@ -3,6 +3,7 @@
 // says, inconsistent clips are refused, and corrupt or hostile bytes give a GltfError naming the field,
 // never a crash.
 #include "oris/gltf/clip.h"
+#include "glb_parts.h"
 
 #include <gtest/gtest.h>
 
@@ -81,33 +82,9 @@ GltfError encode_error(const Clip& clip) {
   return GltfError("", "", "");
 }
 
-// The GLB's JSON chunk and its BIN chunk payload.
-struct GlbParts {
-  json doc;
-  std::string bin;
-};
-
-GlbParts split(const std::string& glb) {
-  uint32_t json_length, bin_length;
-  std::memcpy(&json_length, glb.data() + 12, 4);
-  std::memcpy(&bin_length, glb.data() + 20 + json_length, 4);
-  return {json::parse(glb.substr(20, json_length)), glb.substr(28 + json_length, bin_length)};
-}
-
-std::string join(const GlbParts& parts) {
-  std::string text = parts.doc.dump();
-  while (text.size() % 4) text.push_back(' ');
-  std::string out = "glTF";
-  auto u32 = [&](uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
-  u32(2);
-  u32(static_cast<uint32_t>(28 + text.size() + parts.bin.size()));
-  u32(static_cast<uint32_t>(text.size()));
-  u32(0x4E4F534Au);
-  out += text;
-  u32(static_cast<uint32_t>(parts.bin.size()));
-  u32(0x004E4942u);
-  return out + parts.bin;
-}
+using oris::test::GlbParts;
+using oris::test::join_glb;
+using oris::test::split_glb;
 
 // The floats of accessor `index` (dense, tightly packed) out of the BIN chunk.
 std::vector<float> accessor_floats(const GlbParts& parts, size_t index, size_t components) {
@@ -164,7 +141,7 @@ TEST(ClipFormat, SingleFrameClipAtTheTimeOrigin) {
 }
 
 TEST(ClipFormat, WritesTheLayoutOfClipH) {
-  const GlbParts parts = split(encode_clip_glb(small_clip(true)));
+  const GlbParts parts = split_glb(encode_clip_glb(small_clip(true)));
   const json& doc = parts.doc;
   ASSERT_EQ(doc["animations"].size(), 1u);
   const json& animation = doc["animations"][0];
@@ -263,9 +240,9 @@ TEST(ClipFormat, EncoderRefusesInconsistentClips) {
 
 // A JSON edit of a valid clip, then the field the reader blames.
 std::string field_after(const std::function<void(json&)>& edit) {
-  GlbParts parts = split(encode_clip_glb(small_clip(true)));
+  GlbParts parts = split_glb(encode_clip_glb(small_clip(true)));
   edit(parts.doc);
-  return error_of(join(parts)).field();
+  return error_of(join_glb(parts)).field();
 }
 
 TEST(ClipFormat, ReaderNamesTheFieldOfHostileJson) {
@@ -302,7 +279,7 @@ TEST(ClipFormat, ReaderNamesTheFieldOfHostileJson) {
 }
 
 TEST(ClipFormat, ReaderRefusesCorruptCorrectiveVertices) {
-  GlbParts parts = split(encode_clip_glb(small_clip(true)));
+  GlbParts parts = split_glb(encode_clip_glb(small_clip(true)));
   const json& ext = parts.doc["nodes"][0]["extensions"]["ORIS_corrective_deltas"];
   const json& view = parts.doc["bufferViews"][parts.doc["accessors"][ext["vertices"].get<size_t>()]["bufferView"]
                                                   .get<size_t>()];
@@ -314,7 +291,7 @@ TEST(ClipFormat, ReaderRefusesCorruptCorrectiveVertices) {
   for (const std::string& bin : {too_big, decreasing}) {
     GlbParts bad = parts;
     bad.bin = bin;
-    EXPECT_EQ(error_of(join(bad)).field(), "nodes[0].extensions.ORIS_corrective_deltas.vertices");
+    EXPECT_EQ(error_of(join_glb(bad)).field(), "nodes[0].extensions.ORIS_corrective_deltas.vertices");
   }
 }
 
@@ -461,7 +438,7 @@ TEST(ClipFormat, RawDecoderCopiesTheDeltasAndPortableWorksWithRaw) {
 }
 
 TEST(ClipFormat, WritesThePortableAndStreamLayoutOfClipH) {
-  const GlbParts parts = split(encode_clip_glb(pca_clip()));
+  const GlbParts parts = split_glb(encode_clip_glb(pca_clip()));
   const json& doc = parts.doc;
   const json& mesh = doc["meshes"][0];
   EXPECT_EQ(mesh["extras"]["targetNames"],
@@ -540,9 +517,9 @@ TEST(ClipFormat, EncoderRefusesInconsistentStreamsAndPortableTargets) {
 
 // A JSON or BIN edit of a valid pca_residual clip with portable targets, then the error.
 GltfError error_after(const std::function<void(GlbParts&)>& edit) {
-  GlbParts parts = split(encode_clip_glb(pca_clip()));
+  GlbParts parts = split_glb(encode_clip_glb(pca_clip()));
   edit(parts);
-  return error_of(join(parts));
+  return error_of(join_glb(parts));
 }
 
 // Appends `bytes` to the BIN chunk as a new bufferView (4-byte aligned) and returns its index.
@@ -627,7 +604,7 @@ TEST(ClipFormat, SurvivesTruncatedAndCorruptedPcaResidualClips) {
   for (size_t n = 0; n < glb.size(); ++n) EXPECT_THROW(read(glb.substr(0, n)), GltfError) << n << " bytes";
   EXPECT_GT(oris::test::count_rejected_random_edits<GltfError>(glb, 500, 12, [](const std::string& b) { read(b); }), 0);
   // Edits confined to the stream's bytes: each is refused, or the clip reads and decodes every frame.
-  const GlbParts parts = split(glb);
+  const GlbParts parts = split_glb(glb);
   const json& view = parts.doc["bufferViews"][parts.doc["nodes"][0]["extensions"]["ORIS_corrective_deltas"]["stream"]
                                                   .get<size_t>()];
   const size_t begin = glb.size() - parts.bin.size() + view["byteOffset"].get<size_t>();

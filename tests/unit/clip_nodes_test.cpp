@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "oris/gltf/clip.h"
+#include "glb_parts.h"
 #include "oris/loader/load_clip.h"
 #include "oris/runtime/clip.h"
 
@@ -84,32 +85,9 @@ Clip two_node_clip() {
   return c;
 }
 
-struct GlbParts {
-  json doc;
-  std::string bin;
-};
-
-GlbParts split(const std::string& glb) {
-  uint32_t json_length, bin_length;
-  std::memcpy(&json_length, glb.data() + 12, 4);
-  std::memcpy(&bin_length, glb.data() + 20 + json_length, 4);
-  return {json::parse(glb.substr(20, json_length)), glb.substr(28 + json_length, bin_length)};
-}
-
-std::string join(const GlbParts& parts) {
-  std::string text = parts.doc.dump();
-  while (text.size() % 4) text.push_back(' ');
-  std::string out = "glTF";
-  auto u32 = [&](uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
-  u32(2);
-  u32(static_cast<uint32_t>(28 + text.size() + parts.bin.size()));
-  u32(static_cast<uint32_t>(text.size()));
-  u32(0x4E4F534Au);
-  out += text;
-  u32(static_cast<uint32_t>(parts.bin.size()));
-  u32(0x004E4942u);
-  return out + parts.bin;
-}
+using oris::test::GlbParts;
+using oris::test::join_glb;
+using oris::test::split_glb;
 
 GltfError read_error(const std::string& glb) {
   try {
@@ -168,7 +146,7 @@ TEST(ClipNodes, ReadsOneNodeByName) {
 }
 
 TEST(ClipNodes, LayoutHasAChannelAndAMeshPerNode) {
-  const GlbParts parts = split(encode_clip_glb(two_node_clip()));
+  const GlbParts parts = split_glb(encode_clip_glb(two_node_clip()));
   const json& doc = parts.doc;
   ASSERT_EQ(doc["nodes"].size(), 2u);
   EXPECT_EQ(doc["nodes"][1]["name"], "creature");
@@ -187,7 +165,7 @@ TEST(ClipNodes, OneNodeClipKeepsTheOneNodeLayout) {
   Clip clip = two_node_clip();
   clip.more_nodes.clear();
   clip.portable = portable_targets(2e-4f);
-  const GlbParts parts = split(encode_clip_glb(clip));
+  const GlbParts parts = split_glb(encode_clip_glb(clip));
   EXPECT_EQ(parts.doc["nodes"].size(), 1u);
   EXPECT_EQ(parts.doc["extras"]["oris_clip"]["portable_correctives"]["targets"], 2);
   EXPECT_FALSE(parts.doc["meshes"][0]["extras"].contains("oris_portable_correctives"));
@@ -243,37 +221,37 @@ TEST(ClipNodes, WritingRefusesARepeatedOrEmptyNameAndBadSizes) {
 }
 
 TEST(ClipNodes, ReadingRefusesMalformedSecondNodes) {
-  const GlbParts good = split(encode_clip_glb(two_node_clip()));
+  const GlbParts good = split_glb(encode_clip_glb(two_node_clip()));
   {  // the same name twice
     GlbParts p = good;
     p.doc["nodes"][1]["name"] = "actor";
-    EXPECT_EQ(read_error(join(p)).field(), "nodes[1].name");
+    EXPECT_EQ(read_error(join_glb(p)).field(), "nodes[1].name");
   }
   {  // node 1's weights accessor with the wrong count
     GlbParts p = good;
     const size_t output = p.doc["animations"][0]["samplers"][1]["output"].get<size_t>();
     p.doc["accessors"][output]["count"] = p.doc["accessors"][output]["count"].get<size_t>() - 1;
-    EXPECT_EQ(read_error(join(p)).field(), "animations[0].samplers[1].output");
+    EXPECT_EQ(read_error(join_glb(p)).field(), "animations[0].samplers[1].output");
   }
   {  // node 1's channel on a node that does not exist: node 1 is then not animated, and is left out
     GlbParts p = good;
     p.doc["animations"][0]["channels"][1]["target"]["node"] = 7;
-    EXPECT_EQ(read_clip_from_memory(join(p), "two.glb").node_count(), 1u);
+    EXPECT_EQ(read_clip_from_memory(join_glb(p), "two.glb").node_count(), 1u);
   }
   {  // node 1 on node 0's mesh
     GlbParts p = good;
     p.doc["nodes"][1]["mesh"] = 0;
-    EXPECT_EQ(read_error(join(p)).field(), "nodes[1].mesh");
+    EXPECT_EQ(read_error(join_glb(p)).field(), "nodes[1].mesh");
   }
   {  // node 1's portable info disagreeing with its mesh
     GlbParts p = good;
     p.doc["meshes"][1]["extras"]["oris_portable_correctives"]["targets"] = 5;
-    EXPECT_EQ(read_error(join(p)).field(), "meshes[1].extras.oris_portable_correctives");
+    EXPECT_EQ(read_error(join_glb(p)).field(), "meshes[1].extras.oris_portable_correctives");
   }
   {  // node 1's corrective vertices pointing to another accessor of the wrong type
     GlbParts p = good;
     p.doc["nodes"][1]["extensions"]["ORIS_corrective_deltas"]["vertices"] = 0;  // the actor's POSITION
-    const GltfError e = read_error(join(p));
+    const GltfError e = read_error(join_glb(p));
     EXPECT_EQ(e.field(), "nodes[1].extensions.ORIS_corrective_deltas.vertices");
   }
 }
