@@ -4,9 +4,27 @@ add_library(oris_importer STATIC ${ORIS_IMPORTER_SOURCES})
 target_include_directories(oris_importer PUBLIC include)
 target_link_libraries(oris_importer PUBLIC Eigen3::Eigen oris_runtime oris_gltf PRIVATE nlohmann_json::nlohmann_json)
 
+# oris_render_camera: the pinhole camera math of oris_render (oris/render/camera.h), no GL, for programs
+# that bring their own GL context (samples/viewer's Solver QA view).
+add_library(oris_render_camera STATIC render/src/camera.cpp)
+target_include_directories(oris_render_camera PUBLIC render/include)
+target_link_libraries(oris_render_camera PUBLIC Eigen3::Eigen PRIVATE oris_importer)
+
+# oris_render_gl: the renderer's GL-only part (GpuMorphPipeline, images, clip views), GL calls against
+# whichever GL library the program links (none here): oris_render runs it on OSMesa, samples/viewer on
+# a GLFW window's libGL as well.
+add_library(oris_render_gl STATIC render/gl_src/gpu_morph_pipeline.cpp render/src/image.cpp render/src/clip_views.cpp
+            render/src/png.cpp)
+target_include_directories(oris_render_gl PUBLIC render/include PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(oris_render_gl PUBLIC oris_render_camera oris_runtime PRIVATE oris_importer)
+
 # oris_render: headless OpenGL rendering through OSMesa (no window, no display).
 file(GLOB ORIS_RENDER_SOURCES CONFIGURE_DEPENDS render/src/*.cpp)
+list(REMOVE_ITEM ORIS_RENDER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/render/src/camera.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/render/src/image.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render/src/clip_views.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/render/src/png.cpp)
 add_library(oris_render STATIC ${ORIS_RENDER_SOURCES})
+target_link_libraries(oris_render PUBLIC oris_render_camera oris_render_gl)
 target_include_directories(oris_render PUBLIC render/include PRIVATE ${OSMESA_INCLUDE_DIR} ${STB_INCLUDE_DIR})
 target_link_libraries(oris_render PUBLIC Eigen3::Eigen PRIVATE oris_importer ${OSMESA_LIBRARY})
 target_link_libraries(oris_render PUBLIC oris_runtime)  # gpu_morph_renderer.h: the runtime's GPU layout

@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config xz-utils
   libeigen3-dev libtinygltf-dev libdraco-dev nlohmann-json3-dev libstb-dev
   libglfw3-dev libosmesa6-dev libimgui-dev libpng-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
   slurm-wlm munge jq
 )
 missing=()

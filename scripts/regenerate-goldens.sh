@@ -12,3 +12,11 @@ fi
 cmake --build "$build_dir" -j"$(nproc)" --target oris_unit_tests
 ORIS_REGENERATE_GOLDENS=1 "$build_dir/tests/oris_unit_tests" --gtest_filter='GoldenRender.ActorAndCreatureMatchTheGoldens'
 ls -l tests/golden/*.png
+# The viewer's headless screenshots (tests/viewer/viewer_test.cpp -> tests/golden/viewer/), when it is built.
+if cmake --build "$build_dir" -j"$(nproc)" --target oris_viewer_tests 2>/dev/null; then
+  ORIS_REGENERATE_GOLDENS=1 ORIS_EXE="$build_dir/importer/oris" ORIS_VIEWER_EXE="$build_dir/samples/viewer/oris-viewer" \
+    "$build_dir/tests/oris_viewer_tests" --gtest_filter='Viewer.ScreenshotsMatchTheGoldens'
+  ls -l tests/golden/viewer/*.png
+else
+  echo "regenerate-goldens: oris-viewer is not built here (ORIS_BUILD_VIEWER off?): tests/golden/viewer left as is"
+fi

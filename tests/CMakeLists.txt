@@ -66,3 +66,17 @@ option(ORIS_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 if(ORIS_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+
+# Viewer tests (samples/viewer): screenshots against tests/golden/viewer, --bake, the save path, the
+# GLFW window under Xvfb. Built when the viewer is.
+if(TARGET oris-viewer)
+  add_executable(oris_viewer_tests viewer/viewer_test.cpp)
+  target_include_directories(oris_viewer_tests PRIVATE support)
+  target_link_libraries(oris_viewer_tests PRIVATE oris_synth oris_importer oris_render oris_gltf oris_runtime_gltf GTest::gtest
+                        GTest::gtest_main)
+  target_compile_definitions(oris_viewer_tests PRIVATE ORIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(oris_viewer_tests oris-viewer oris-viewer-headless oris)
+  set_property(TARGET oris_viewer_tests PROPERTY CROSSCOMPILING_EMULATOR ${ORIS_TEST_LAUNCHER}
+               "ORIS_VIEWER_EXE=$<TARGET_FILE:oris-viewer>")
+  gtest_discover_tests(oris_viewer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+endif()
