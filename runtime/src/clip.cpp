@@ -161,9 +161,32 @@ int quantize(float d, float scale, int limit = 32767) {
   return int(std::max(-long(limit), std::min(long(limit), code)));
 }
 
-// Appends target k's runs (NodeLayout::Run: int16, int8 or float) to the layout and flags the vertices they move.
-void add_target_runs(const MorphTargets& t, size_t k, size_t vertex_count, NodeLayout& layout,
-                     std::vector<char>& moving) {
+// One run before it joins the layout: floats [first, first + count) of target `target`'s dense
+// deltas `dense` (metres), in tile `tile`, with kind 8, 16 or 32 (int8, int16 or float codes).
+struct PendingRun {
+  uint32_t tile, target, first, count;
+  int kind;
+  float scale;
+  std::vector<float> deltas;  // count floats
+};
+
+// The kind and scale of a run whose largest |component| is run_max > 0, for a target whose coarsest
+// step is `coarse`: int8 when it is at most 127 coarse steps, int16 at most 32767 (their step
+// run_max / 127 or / 32767 is then at most the coarse step, so the bound is the same), float above
+// (a delta over kMaxQuantizedDeltaM) or when too small for a normal float scale.
+void pick_kind(float run_max, float coarse, int* kind, float* scale) {
+  const bool tiny = !(run_max / 127.0f >= std::numeric_limits<float>::min());
+  *kind = tiny ? 32 : run_max <= 127.0f * coarse ? 8 : run_max <= 32767.0f * coarse ? 16 : 32;
+  *scale = *kind == 32 ? 1.0f : run_max / float(*kind == 8 ? 127 : 32767);
+}
+
+// Appends target k's runs to `pending` and flags the vertices they move. A run is the target's kept
+// entries with gaps of at most kMaxRunGapVertices unmoved vertices, cut at tile boundaries, padded
+// with zeros to whole blocks of NodeLayout::kRunBlockFloats inside its tile (moved back from the end
+// of the mesh where needed; a mesh of fewer floats is not padded), then cut again where its blocks
+// change between "holds a component over 32767 coarse steps" (float codes) and not (int8 or int16).
+void add_target_runs(const MorphTargets& t, size_t k, size_t vertex_count, const std::vector<char>& left_out,
+                     NodeLayout& layout, std::vector<PendingRun>& pending, std::vector<char>& moving) {
   const uint32_t begin = t.offsets[k], end = t.offsets[k + 1];
   const float target_max = max_abs_delta(t, begin, end);
   const float quantized_max = std::min(target_max, NodeLayout::kMaxQuantizedDeltaM);
@@ -175,59 +198,108 @@ void add_target_runs(const MorphTargets& t, size_t k, size_t vertex_count, NodeL
   }
   layout.target_max_error_m.push_back(quantized_max / 65534.0f);
   layout.target_negligible_weight.push_back(quantized_max / 65534.0f / target_max);
-  std::vector<uint32_t> kept;  // every entry that moves its vertex
+  std::vector<uint32_t> kept;  // every entry that moves its vertex and is not left out
   for (uint32_t e = begin; e < end; ++e)
-    if (t.deltas[3 * size_t(e)] != 0 || t.deltas[3 * size_t(e) + 1] != 0 || t.deltas[3 * size_t(e) + 2] != 0)
+    if (!left_out[e] &&
+        (t.deltas[3 * size_t(e)] != 0 || t.deltas[3 * size_t(e) + 1] != 0 || t.deltas[3 * size_t(e) + 2] != 0))
       kept.push_back(e);
+  const uint32_t mesh_floats = uint32_t(3 * vertex_count);
+  const uint32_t block = NodeLayout::kRunBlockFloats;
   for (size_t i = 0; i < kept.size();) {
-    // One run: kept entries i .. last with gaps of at most kMaxRunGapVertices vertices.
+    const uint32_t tile = t.vertices[kept[i]] / NodeLayout::kTileVertices;
     size_t last = i;
-    while (last + 1 < kept.size() && t.vertices[kept[last + 1]] - t.vertices[kept[last]] <= kMaxRunGapVertices + 1)
+    while (last + 1 < kept.size() && t.vertices[kept[last + 1]] - t.vertices[kept[last]] <= kMaxRunGapVertices + 1 &&
+           t.vertices[kept[last + 1]] / NodeLayout::kTileVertices == tile)
       ++last;
-    float run_max = 0;
-    for (size_t r = i; r <= last; ++r) run_max = std::max(run_max, max_abs_delta(t, kept[r], kept[r] + 1));
-    // The run's floats, padded with zero codes to whole blocks of NodeLayout::kRunBlockFloats (moved
-    // back from the end of the mesh where needed; a mesh of fewer floats is not padded).
     const uint32_t first_used = 3 * t.vertices[kept[i]], end_used = 3 * t.vertices[kept[last]] + 3;
-    const uint32_t mesh_floats = uint32_t(3 * vertex_count);
+    const uint32_t tile_end = std::min(mesh_floats, 3 * (tile + 1) * NodeLayout::kTileVertices);
     uint32_t count = end_used - first_used, first = first_used;
-    if (mesh_floats >= NodeLayout::kRunBlockFloats) {
-      count = (count + NodeLayout::kRunBlockFloats - 1) / NodeLayout::kRunBlockFloats * NodeLayout::kRunBlockFloats;
-      first = std::min(first_used, mesh_floats - std::min(mesh_floats, count));
-      count = std::min(count, mesh_floats);
+    if (mesh_floats >= block) {
+      count = (count + block - 1) / block * block;
+      first = std::min(first_used, tile_end - std::min(tile_end, count));
+      count = std::min(count, mesh_floats - first);
     }
-    // run_max > 0 (a kept entry moves its vertex). A run whose largest component is at most 127
-    // coarse steps takes int8 codes, at most 32767 int16 ones (their step run_max / 127 or / 32767 is
-    // then at most the coarse step, so the bound is the same), a larger one (over kMaxQuantizedDeltaM)
-    // or one too small for a normal float scale keeps its float deltas.
-    const bool tiny = !(run_max / 127.0f >= std::numeric_limits<float>::min());
-    const int kind = tiny ? 32 : run_max <= 127.0f * coarse ? 8 : run_max <= 32767.0f * coarse ? 16 : 32;
-    const int limit = kind == 8 ? 127 : 32767;
-    const size_t offset = kind == 8 ? layout.run_codes8.size() : kind == 16 ? layout.run_codes.size()
-                                                                            : layout.float_run_deltas.size();
-    NodeLayout::Run run{first, count, uint32_t(offset), kind == 32 ? 1.0f : run_max / float(limit)};
-    if (kind == 8)
-      layout.run_codes8.resize(offset + run.float_count, 0);
-    else if (kind == 16)
-      layout.run_codes.resize(offset + run.float_count, 0);
-    else
-      layout.float_run_deltas.resize(offset + run.float_count, 0.0f);
+    std::vector<float> dense(count, 0.0f);
     for (size_t r = i; r <= last; ++r) {
       const uint32_t e = kept[r], v = t.vertices[e];
-      for (int j = 0; j < 3; ++j) {
-        const size_t at = run.code_offset + 3 * v + j - first;
-        const float d = t.deltas[3 * size_t(e) + j];
-        if (kind == 8)
-          layout.run_codes8[at] = int8_t(quantize(d, run.scale, limit));
-        else if (kind == 16)
-          layout.run_codes[at] = int16_t(quantize(d, run.scale, limit));
-        else
-          layout.float_run_deltas[at] = d;
-      }
+      for (int j = 0; j < 3; ++j) dense[3 * v + j - first] = t.deltas[3 * size_t(e) + j];
       moving[v] = 1;
     }
-    (kind == 8 ? layout.runs8 : kind == 16 ? layout.runs : layout.float_runs).push_back(run);
+    // Cut into segments of whole blocks that all need float codes or all fit in int16.
+    for (uint32_t s = 0; s < count;) {
+      auto block_is_float = [&](uint32_t b0) {
+        for (uint32_t f = b0; f < std::min(count, b0 + block); ++f)
+          if (std::fabs(dense[f]) > 32767.0f * coarse) return true;
+        return false;
+      };
+      const bool is_float = block_is_float(s);
+      uint32_t e = std::min(count, s + block);
+      while (e < count && block_is_float(e) == is_float) e = std::min(count, e + block);
+      float segment_max = 0;
+      for (uint32_t f = s; f < e; ++f) segment_max = std::max(segment_max, std::fabs(dense[f]));
+      if (segment_max > 0) {
+        PendingRun run{tile, uint32_t(k), first + s, e - s, 32, 1.0f, {dense.begin() + s, dense.begin() + e}};
+        pick_kind(segment_max, coarse, &run.kind, &run.scale);
+        pending.push_back(std::move(run));
+      }
+      s = e;
+    }
     i = last + 1;
+  }
+}
+
+// Per entry of t: 1 where it is left out of the runs. At each vertex the entries are taken smallest
+// first (by largest |component|) while their sizes add up to at most kLeftOutBudgetM, so leaving them
+// out moves no vertex by more than that times the largest |weight|.
+std::vector<char> left_out_entries(const MorphTargets& t, size_t vertex_count) {
+  std::vector<uint32_t> start(vertex_count + 1, 0);  // entries by vertex (counting sort)
+  for (uint32_t v : t.vertices) ++start[v + 1];
+  for (size_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
+  std::vector<uint32_t> by_vertex(t.vertices.size()), fill(start.begin(), start.end() - 1);
+  for (uint32_t e = 0; e < t.vertices.size(); ++e) by_vertex[fill[t.vertices[e]]++] = e;
+  std::vector<char> left_out(t.vertices.size(), 0);
+  std::vector<std::pair<float, uint32_t>> sizes;
+  for (size_t v = 0; v < vertex_count; ++v) {
+    sizes.clear();
+    for (uint32_t i = start[v]; i < start[v + 1]; ++i) sizes.push_back({max_abs_delta(t, by_vertex[i], by_vertex[i] + 1), by_vertex[i]});
+    std::sort(sizes.begin(), sizes.end());
+    double total = 0;
+    for (const auto& [size, e] : sizes) {
+      if (total + double(size) > double(NodeLayout::kLeftOutBudgetM)) break;
+      total += double(size);
+      left_out[e] = 1;
+    }
+  }
+  return left_out;
+}
+
+// The pending runs into the layout's three kinds, tile by tile (target order within a tile).
+void emit_runs(std::vector<PendingRun>& pending, size_t tile_count, NodeLayout& layout) {
+  std::stable_sort(pending.begin(), pending.end(),
+                   [](const PendingRun& a, const PendingRun& b) { return a.tile < b.tile; });
+  layout.tile_run_offsets.assign(1, 0);
+  layout.tile_run8_offsets.assign(1, 0);
+  layout.tile_float_run_offsets.assign(1, 0);
+  size_t next = 0;
+  for (size_t tile = 0; tile < tile_count; ++tile) {
+    for (; next < pending.size() && pending[next].tile == tile; ++next) {
+      const PendingRun& p = pending[next];
+      const size_t offset = p.kind == 8 ? layout.run_codes8.size() : p.kind == 16 ? layout.run_codes.size()
+                                                                                : layout.float_run_deltas.size();
+      const NodeLayout::Run run{p.first, p.count, uint32_t(offset), p.scale, p.target};
+      for (float d : p.deltas) {
+        if (p.kind == 8)
+          layout.run_codes8.push_back(int8_t(quantize(d, p.scale, 127)));
+        else if (p.kind == 16)
+          layout.run_codes.push_back(int16_t(quantize(d, p.scale, 32767)));
+        else
+          layout.float_run_deltas.push_back(d);
+      }
+      (p.kind == 8 ? layout.runs8 : p.kind == 16 ? layout.runs : layout.float_runs).push_back(run);
+    }
+    layout.tile_run_offsets.push_back(uint32_t(layout.runs.size()));
+    layout.tile_run8_offsets.push_back(uint32_t(layout.runs8.size()));
+    layout.tile_float_run_offsets.push_back(uint32_t(layout.float_runs.size()));
   }
 }
 
@@ -235,15 +307,17 @@ NodeLayout derive_layout(const NodeData& node) {
   NodeLayout layout;
   const MorphTargets& t = node.targets;
   const size_t vertex_count = node.positions.size() / 3;
+  const size_t tile_count = (vertex_count + NodeLayout::kTileVertices - 1) / NodeLayout::kTileVertices;
   std::vector<char> moving(vertex_count, 0);
-  layout.run_offsets.push_back(0);
-  layout.run8_offsets.push_back(0);
-  layout.float_run_offsets.push_back(0);
-  for (size_t k = 0; k < t.count(); ++k) {
-    add_target_runs(t, k, vertex_count, layout, moving);
-    layout.run_offsets.push_back(uint32_t(layout.runs.size()));
-    layout.run8_offsets.push_back(uint32_t(layout.runs8.size()));
-    layout.float_run_offsets.push_back(uint32_t(layout.float_runs.size()));
+  std::vector<PendingRun> pending;
+  const std::vector<char> left_out = left_out_entries(t, vertex_count);
+  for (size_t k = 0; k < t.count(); ++k) add_target_runs(t, k, vertex_count, left_out, layout, pending, moving);
+  emit_runs(pending, tile_count, layout);
+  layout.tile_corrective_offsets.assign(1, 0);
+  const std::vector<uint32_t>& cv = node.correctives.vertices;
+  for (size_t tile = 0, i = 0; tile < tile_count; ++tile) {
+    while (i < cv.size() && cv[i] < (tile + 1) * NodeLayout::kTileVertices) ++i;
+    layout.tile_corrective_offsets.push_back(uint32_t(i));
   }
   for (uint32_t v : node.correctives.vertices) moving[v] = 1;
 

@@ -7,60 +7,131 @@
 
 #include "simd_dispatch.h"
 
+#if ORIS_SIMD_DISPATCH
+#include <immintrin.h>
+#endif
+
 namespace oris::runtime {
 
 namespace {
 
-// acc (#V x 3) += sum over the targets with a non-negligible weight of weight x its runs' deltas.
-ORIS_ALWAYS_INLINE void add_targets_body(const NodeLayout& layout, const float* weights, size_t target_count,
-                                         float* acc) {
-  const NodeLayout::Run* runs = layout.runs.data();
-  const NodeLayout::Run* runs8 = layout.runs8.data();
-  const int16_t* codes = layout.run_codes.data();
-  const int8_t* codes8 = layout.run_codes8.data();
-  const NodeLayout::Run* float_runs = layout.float_runs.data();
-  const float* float_deltas = layout.float_run_deltas.data();
-  for (size_t k = 0; k < target_count; ++k) {
-    const float w = weights[k];
+// One run's multiply-add p[0 .. n) += ws x d[0 .. n), scalar (the baseline build, and nodes of fewer
+// floats than a block, whose runs are unpadded).
+template <class Code>
+ORIS_ALWAYS_INLINE void add_run_scalar(float* __restrict p, const Code* __restrict d, uint32_t n, float ws) {
+  for (uint32_t i = 0; i < n; ++i) p[i] += ws * float(d[i]);
+}
+
+// The runs [begin, end) of one kind in one tile (NodeLayout), the targets with a non-negligible weight
+// only; `add_run` does one run's multiply-add.
+template <class Code, class AddRun>
+ORIS_ALWAYS_INLINE void add_tile_runs_body(const NodeLayout::Run* runs, uint32_t begin, uint32_t end, const Code* codes,
+                                           const float* negligible, const float* weights, float* acc,
+                                           const AddRun& add_run) {
+  for (uint32_t r = begin; r < end; ++r) {
+    const NodeLayout::Run& run = runs[r];
+    const float w = weights[run.target];
     // Skipped: it would add less than its quantization bound (a NaN weight is not skipped).
-    if (std::fabs(w) < layout.target_negligible_weight[k]) continue;
-    for (uint32_t r = layout.run_offsets[k]; r < layout.run_offsets[k + 1]; ++r) {
-      float* __restrict p = acc + runs[r].first_float;
-      const int16_t* __restrict d = codes + runs[r].code_offset;
-      const float ws = w * runs[r].scale;
-      const uint32_t n = runs[r].float_count;
-      for (uint32_t i = 0; i < n; ++i) p[i] += ws * float(d[i]);
-    }
-    for (uint32_t r = layout.float_run_offsets[k]; r < layout.float_run_offsets[k + 1]; ++r) {
-      float* __restrict p = acc + float_runs[r].first_float;
-      const float* __restrict d = float_deltas + float_runs[r].code_offset;
-      const uint32_t n = float_runs[r].float_count;
-      for (uint32_t i = 0; i < n; ++i) p[i] += w * d[i];
-    }
-    for (uint32_t r = layout.run8_offsets[k]; r < layout.run8_offsets[k + 1]; ++r) {
-      float* __restrict p = acc + runs8[r].first_float;
-      const int8_t* __restrict d = codes8 + runs8[r].code_offset;
-      const float ws = w * runs8[r].scale;
-      const uint32_t n = runs8[r].float_count;
-      for (uint32_t i = 0; i < n; ++i) p[i] += ws * float(d[i]);
-    }
+    if (std::fabs(w) < negligible[run.target]) continue;
+    add_run(acc + run.first_float, codes + run.code_offset, run.float_count, w * run.scale);
   }
 }
 
-// The same loop for AVX-512, for AVX2 + FMA and for the baseline target (simd_dispatch.h).
-ORIS_TARGET_AVX2_FMA ORIS_NOINLINE void add_targets_avx2(const NodeLayout& layout, const float* weights,
-                                                         size_t target_count, float* acc) {
-  add_targets_body(layout, weights, target_count, acc);
+template <class Code>
+ORIS_NOINLINE void add_tile_runs_baseline(const NodeLayout::Run* runs, uint32_t begin, uint32_t end, const Code* codes,
+                                          const float* negligible, const float* weights, float* acc) {
+  add_tile_runs_body(runs, begin, end, codes, negligible, weights, acc,
+                     [](float* p, const Code* d, uint32_t n, float ws) { add_run_scalar(p, d, n, ws); });
 }
 
-ORIS_TARGET_AVX512 ORIS_NOINLINE void add_targets_avx512(const NodeLayout& layout, const float* weights,
-                                                         size_t target_count, float* acc) {
-  add_targets_body(layout, weights, target_count, acc);
+#if ORIS_SIMD_DISPATCH
+// 8 codes as 8 floats (one AVX2 register).
+ORIS_TARGET_AVX2_FMA inline __m256 block_deltas(const int16_t* d) {
+  return _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(d))));
+}
+ORIS_TARGET_AVX2_FMA inline __m256 block_deltas(const int8_t* d) {
+  return _mm256_cvtepi32_ps(_mm256_cvtepi8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(d))));
+}
+ORIS_TARGET_AVX2_FMA inline __m256 block_deltas(const float* d) { return _mm256_loadu_ps(d); }
+
+// The AVX2 + FMA build, also the one CPUs with AVX-512 run (8-lane blocks: the runs' padding unit).
+// Each block is one fused multiply-add, fma(ws, d, p), like the contraction of the scalar expression.
+template <class Code>
+ORIS_TARGET_AVX2_FMA ORIS_NOINLINE void add_tile_runs_avx2(const NodeLayout::Run* runs, uint32_t begin, uint32_t end,
+                                                         const Code* codes, const float* negligible,
+                                                         const float* weights, float* acc) {
+  static_assert(NodeLayout::kRunBlockFloats == 8, "a block is one AVX2 register");
+  for (uint32_t r = begin; r < end; ++r) {
+    const NodeLayout::Run& run = runs[r];
+    const float w = weights[run.target];
+    if (std::fabs(w) < negligible[run.target]) continue;  // as in add_tile_runs_body
+    float* p = acc + run.first_float;
+    const Code* d = codes + run.code_offset;
+    const uint32_t n = run.float_count;
+    if (n % NodeLayout::kRunBlockFloats != 0) {  // an unpadded run of a node of fewer floats than a block
+      for (uint32_t i = 0; i < n; ++i) p[i] = std::fma(w * run.scale, float(d[i]), p[i]);
+      continue;
+    }
+    const __m256 ws = _mm256_set1_ps(w * run.scale);
+    for (uint32_t b = 0; b < n; b += NodeLayout::kRunBlockFloats)
+      _mm256_storeu_ps(p + b, _mm256_fmadd_ps(ws, block_deltas(d + b), _mm256_loadu_ps(p + b)));
+  }
+}
+#endif
+
+// The runs of one kind in one tile, in the build the CPU takes (simd_dispatch.h).
+template <class Code>
+void add_tile_runs(const NodeLayout::Run* runs, uint32_t begin, uint32_t end, const Code* codes,
+                   const float* negligible, const float* weights, float* acc) {
+#if ORIS_SIMD_DISPATCH
+  if (detail::cpu_has_avx2_fma()) return add_tile_runs_avx2(runs, begin, end, codes, negligible, weights, acc);
+#endif
+  add_tile_runs_baseline(runs, begin, end, codes, negligible, weights, acc);
 }
 
-ORIS_NOINLINE void add_targets_baseline(const NodeLayout& layout, const float* weights, size_t target_count,
-                                        float* acc) {
-  add_targets_body(layout, weights, target_count, acc);
+// acc += amount x ((1 - blend) c0 + blend c1) on corrective vertices [i0, i1) (cv: their vertex indices;
+// c1 null: c0 alone). Baseline code (no FMA contraction), so the player's fused blend gives the bits
+// of DecodeCorrectivesJob's blend followed by this job.
+void add_corrective(const uint32_t* cv, uint32_t i0, uint32_t i1, const float* c0, const float* c1, float blend,
+                    float amount, float* acc) {
+  if (!c1) {
+    for (uint32_t i = i0; i < i1; ++i) {
+      float* p = acc + 3 * size_t(cv[i]);
+      for (int j = 0; j < 3; ++j) p[j] += amount * c0[3 * i + j];
+    }
+    return;
+  }
+  const float a = blend, b = 1.0f - blend;
+  for (uint32_t i = i0; i < i1; ++i) {
+    float* p = acc + 3 * size_t(cv[i]);
+    for (int j = 0; j < 3; ++j) p[j] += amount * (b * c0[3 * i + j] + a * c1[3 * i + j]);
+  }
+}
+
+// acc = neutral + sum_k w_k target_k + amount x the blended corrective, tile by tile: the tile's
+// positions (12 KB) stay in L1 while its runs stream through once.
+void evaluate_tiles(const ClipNode& node, const float* weights, const float* c0, const float* c1, float blend,
+                    float amount, float* acc) {
+  const NodeLayout& layout = node.layout();
+  const float* neutral = node.positions().data();
+  const float* negligible = layout.target_negligible_weight.data();
+  const size_t vertex_count = node.vertex_count();
+  const uint32_t* cv = node.correctives().vertices.data();
+  const size_t tiles = layout.tile_run_offsets.size() - 1;
+  for (size_t tile = 0; tile < tiles; ++tile) {
+    const size_t v0 = tile * NodeLayout::kTileVertices;
+    const size_t v1 = std::min(vertex_count, v0 + NodeLayout::kTileVertices);
+    std::memcpy(acc + 3 * v0, neutral + 3 * v0, 3 * (v1 - v0) * sizeof(float));
+    add_tile_runs(layout.runs.data(), layout.tile_run_offsets[tile], layout.tile_run_offsets[tile + 1],
+                  layout.run_codes.data(), negligible, weights, acc);
+    add_tile_runs(layout.float_runs.data(), layout.tile_float_run_offsets[tile], layout.tile_float_run_offsets[tile + 1],
+                  layout.float_run_deltas.data(), negligible, weights, acc);
+    add_tile_runs(layout.runs8.data(), layout.tile_run8_offsets[tile], layout.tile_run8_offsets[tile + 1],
+                  layout.run_codes8.data(), negligible, weights, acc);
+    if (c0 && amount != 0.0f)
+      add_corrective(cv, layout.tile_corrective_offsets[tile], layout.tile_corrective_offsets[tile + 1], c0, c1, blend,
+                     amount, acc);
+  }
 }
 
 }  // namespace
@@ -82,33 +153,9 @@ bool EvaluatePositionsJob::Run() const {
   if (!Validate()) return false;
   const size_t vertex_count = node->vertex_count();
   float* const acc = positions.is_packed(3) ? positions.data() : scratch.data();
-  std::memcpy(acc, node->positions().data(), 3 * vertex_count * sizeof(float));
-
-  if (detail::cpu_has_avx512())
-    add_targets_avx512(node->layout(), weights.data(), weights.size(), acc);
-  else if (detail::cpu_has_avx2_fma())
-    add_targets_avx2(node->layout(), weights.data(), weights.size(), acc);
-  else
-    add_targets_baseline(node->layout(), weights.data(), weights.size(), acc);
-
-  if (!corrective0.empty() && corrective_amount != 0.0f) {
-    const uint32_t* cv = node->correctives().vertices.data();
-    const size_t count = node->corrective_vertex_count();
-    const float* c0 = corrective0.data();
-    if (corrective_blend == 0.0f) {
-      for (size_t i = 0; i < count; ++i) {
-        float* p = acc + 3 * size_t(cv[i]);
-        for (int j = 0; j < 3; ++j) p[j] += corrective_amount * c0[3 * i + j];
-      }
-    } else {
-      const float* c1 = corrective1.data();
-      const float a = corrective_blend, b = 1.0f - corrective_blend;
-      for (size_t i = 0; i < count; ++i) {
-        float* p = acc + 3 * size_t(cv[i]);
-        for (int j = 0; j < 3; ++j) p[j] += corrective_amount * (b * c0[3 * i + j] + a * c1[3 * i + j]);
-      }
-    }
-  }
+  const float* c0 = corrective0.empty() ? nullptr : corrective0.data();
+  const float* c1 = corrective_blend == 0.0f ? nullptr : corrective1.data();
+  evaluate_tiles(*node, weights.data(), c0, c1, corrective_blend, corrective_amount, acc);
 
   if (acc != positions.data())
     for (size_t v = 0; v < vertex_count; ++v) std::memcpy(positions[v], acc + 3 * v, 3 * sizeof(float));

@@ -70,7 +70,9 @@ TEST(RuntimeIct, PlayerMatchesADenseSumOnTheIctRig) {
           0.5 * 0.5 * (copy.correctives.raw[3 * (c + i) + j] + copy.correctives.raw[3 * (2 * c + i) + j]);
   double max_error = 0;
   for (size_t j = 0; j < 3 * v; ++j) max_error = std::max(max_error, std::fabs(positions[j] - expected[j]));
-  EXPECT_LT(max_error, 1e-6);  // metres: float accumulation on a head about 0.3 m across
+  // metres: the layout's 1 um left-out budget (NodeLayout::kLeftOutBudgetM, weights at most 1) plus
+  // quantization and float accumulation on a head about 0.3 m across
+  EXPECT_LT(max_error, 2e-6);
   for (size_t i = 0; i < v; ++i) {
     const double length = std::sqrt(normals[3 * i] * normals[3 * i] + normals[3 * i + 1] * normals[3 * i + 1] +
                                     normals[3 * i + 2] * normals[3 * i + 2]);

@@ -69,7 +69,8 @@ TEST(RuntimeClip, ErrorsNameTheNodeAndField) {
 }
 
 // The runs reproduce every entry of every target within min(its largest |component|, 8 mm) / 65534
-// (the bound NodeLayout states, computed here from the input), and the gap vertices a run fills are
+// (the bound NodeLayout states, computed here from the input), except entries left out at a vertex
+// whose sizes add up to at most NodeLayout::kLeftOutBudgetM (1 um); the gap vertices a run fills are
 // exactly zero.
 TEST(RuntimeClip, LayoutReproducesEveryTargetEntryWithinTheQuantizationBound) {
   std::string error;
@@ -80,7 +81,8 @@ TEST(RuntimeClip, LayoutReproducesEveryTargetEntryWithinTheQuantizationBound) {
   const MorphTargets& t = node.targets();
   ASSERT_EQ(layout.target_max_error_m.size(), t.count());
   EXPECT_FALSE(layout.runs.empty());
-  size_t left_out = 0;
+  std::vector<double> left_out_m(node.vertex_count(), 0.0);  // per vertex: sizes of the entries left out
+  size_t kept = 0;
   for (size_t k = 0; k < t.count(); ++k) {
     float largest = 0;
     for (size_t j = 3 * size_t(t.offsets[k]); j < 3 * size_t(t.offsets[k + 1]); ++j)
@@ -88,13 +90,10 @@ TEST(RuntimeClip, LayoutReproducesEveryTargetEntryWithinTheQuantizationBound) {
     const double bound = std::min(double(largest), 8e-3) / 65534.0 * (1 + 1e-6);  // (float rounding of the scale)
     EXPECT_LE(layout.target_max_error_m[k], bound) << k;
     std::vector<float> dense(3 * node.vertex_count(), 0.0f);  // the target as the runs have it
-    std::vector<char> covered(node.vertex_count(), 0);
     for (int bits : {16, 8, 32}) {
-      const std::vector<uint32_t>& offsets =
-          bits == 16 ? layout.run_offsets : bits == 8 ? layout.run8_offsets : layout.float_run_offsets;
       const std::vector<NodeLayout::Run>& runs = bits == 16 ? layout.runs : bits == 8 ? layout.runs8 : layout.float_runs;
-      for (uint32_t r = offsets[k]; r < offsets[k + 1]; ++r) {
-        const NodeLayout::Run& run = runs[r];
+      for (const NodeLayout::Run& run : runs) {
+        if (run.target != k) continue;
         ASSERT_GT(run.scale, 0.0f);
         ASSERT_LE(run.first_float + run.float_count, dense.size());
         for (uint32_t f = 0; f < run.float_count; ++f) {
@@ -102,7 +101,6 @@ TEST(RuntimeClip, LayoutReproducesEveryTargetEntryWithinTheQuantizationBound) {
                              : bits == 8 ? float(layout.run_codes8.at(run.code_offset + f))
                                          : layout.float_run_deltas.at(run.code_offset + f);
           dense[run.first_float + f] += code * run.scale;  // runs of one target never overlap but in zeros
-          covered[(run.first_float + f) / 3] = 1;
         }
       }
     }
@@ -110,9 +108,15 @@ TEST(RuntimeClip, LayoutReproducesEveryTargetEntryWithinTheQuantizationBound) {
     for (uint32_t e = t.offsets[k]; e < t.offsets[k + 1]; ++e) {
       const uint32_t v = t.vertices[e];
       in_target[v] = 1;
-      if (!covered[v]) ++left_out;
+      const float* d = &t.deltas[3 * size_t(e)];
+      const bool is_left_out = dense[3 * v] == 0 && dense[3 * v + 1] == 0 && dense[3 * v + 2] == 0;
+      if (is_left_out) {
+        left_out_m[v] += std::max({std::fabs(d[0]), std::fabs(d[1]), std::fabs(d[2])});
+        continue;
+      }
+      ++kept;
       for (int j = 0; j < 3; ++j)
-        EXPECT_NEAR(dense[3 * v + j], t.deltas[3 * size_t(e) + j], bound + 6e-8 * std::fabs(t.deltas[3 * size_t(e) + j]))
+        EXPECT_NEAR(dense[3 * v + j], d[j], bound + 6e-8 * std::fabs(d[j]))
             << "target " << k << " entry " << e;  // + half a float ulp of the delta (code x scale rounds)
     }
     for (size_t v = 0; v < node.vertex_count(); ++v) {
@@ -120,14 +124,15 @@ TEST(RuntimeClip, LayoutReproducesEveryTargetEntryWithinTheQuantizationBound) {
       for (int j = 0; j < 3; ++j) EXPECT_EQ(dense[3 * v + j], 0.0f) << "target " << k << " vertex " << v;
     }
   }
-  EXPECT_EQ(left_out, 0u);  // every entry is in a run
+  EXPECT_GT(kept, t.vertices.size() / 2);
+  for (size_t v = 0; v < node.vertex_count(); ++v) EXPECT_LE(left_out_m[v], 1e-6 * (1 + 1e-6)) << v;
   EXPECT_EQ(layout.neutral_normals.size(), 3 * node.vertex_count());
   EXPECT_NEAR(layout.neutral_normals[2], 1.0f, 1e-6);  // a flat grid in z = 0
 }
 
 // With a target's largest component over 8 mm, its coarsest step is 8 mm / 32767 (bound 1.22e-7 m): a
-// small run (at most 127 steps) takes int8 codes with its own finer scale (so even a 1e-7 m entry is
-// kept), a middle one int16 codes, one over 8 mm keeps its floats.
+// small run (at most 127 steps) takes int8 codes with its own finer scale, a middle one int16 codes,
+// one over 8 mm keeps its floats.
 TEST(RuntimeClip, LayoutPicksInt8Int16OrFloatRunsWithinTheBound) {
   ClipData data;
   data.frame_count = 1;
@@ -138,7 +143,7 @@ TEST(RuntimeClip, LayoutPicksInt8Int16OrFloatRunsWithinTheBound) {
   node.targets.deltas = {0.02f, 0, -0.01f,      // float run
                          1e-3f, -5e-4f, 0,      // int16 run
                          2e-5f, -1e-5f, 1e-6f,  // int8 run (<= 127 x 2.44e-7 = 3.1e-5 m)
-                         1e-7f, -1e-7f, 5e-8f}; // int8 run, scale 1e-7 / 127
+                         3e-6f, -3e-6f, 1.5e-6f}; // int8 run, scale 3e-6 / 127 (over the 1 um left-out budget)
   node.weights.times = {0};
   node.weights.values = {1};
   data.nodes.push_back(node);
@@ -168,7 +173,7 @@ TEST(RuntimeClip, LayoutPicksInt8Int16OrFloatRunsWithinTheBound) {
       const float d = node.targets.deltas[size_t(kind.vertex / 12 * 3 + j)];
       EXPECT_NEAR(value, d, bound + 6e-8 * std::fabs(d)) << kind.vertex << " " << j;
       if (kind.vertex == 36) {
-        EXPECT_NEAR(value, d, 1e-7 / 254 * (1 + 1e-5)) << j;  // its own run's step
+        EXPECT_NEAR(value, d, 3e-6 / 254 * (1 + 1e-5)) << j;  // its own run's step
       }
     }
   }

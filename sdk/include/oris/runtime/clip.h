@@ -78,35 +78,51 @@ struct ClipData {
 struct NodeLayout {
   // Each target as runs of consecutive vertices (short gaps of unmoved vertices filled with zeros),
   // so evaluation is a contiguous multiply-add: floats [first_float, first_float + float_count) of
-  // the #V x 3 positions += (weight x scale) x run_codes[code_offset ...].
+  // the #V x 3 positions += (weight of `target` x scale) x the run's codes from code_offset.
   //
   // The deltas are quantized, one scale per run (metres per code unit). A target's coarsest step is
   // min(its largest |component|, kMaxQuantizedDeltaM) / 32767; a run whose largest |component| is at
   // most 127 steps takes int8 codes (scale: that largest / 127), at most 32767 steps int16 codes
-  // (that largest / 32767), and a larger one keeps its float deltas (float_runs); every entry is kept
-  // (tiny ones in runs of their own get a fine scale). So every component d of target k is
-  // reproduced within target_max_error_m[k] = min(max |component of target k|, 8 mm) / 65534 (half
-  // the coarsest step: at most 0.122 um) plus float rounding (2^-24 |d|): a weight w adds at most |w|
-  // times that error to a position.
+  // (that largest / 32767), and one holding a larger component keeps its float deltas (float_runs);
+  // runs are cut into such pieces block by block (kRunBlockFloats); tiny entries in runs of their own
+  // get a fine scale. So every component d of target k that is kept is reproduced within
+  // target_max_error_m[k] = min(max |component of target k|, 8 mm) / 65534 (half the coarsest step:
+  // at most 0.122 um) plus float rounding (2^-24 |d|): a weight w adds at most |w| times that error to
+  // a position.
+  //
+  // The smallest entries at each vertex are left out while their largest |components| add up to at
+  // most kLeftOutBudgetM (1 um; on ICT-FaceKit that is 22% of the entries, mostly 10-100 nm tails), so
+  // a vertex is within max |w| x 1 um of the dense sum, plus the per-target bounds above.
+  //
+  // Runs never cross a tile of kTileVertices vertices (12 KB of positions: they stay in L1), and are
+  // stored tile by tile (tile i: runs [tile_run_offsets[i], tile_run_offsets[i + 1]), targets in
+  // order, codes in the same order), so positions are evaluated a tile at a time while the codes
+  // stream through once.
   static constexpr float kMaxQuantizedDeltaM = 8e-3f;
+  static constexpr float kLeftOutBudgetM = 1e-6f;
+  static constexpr uint32_t kTileVertices = 1024;
   // Runs are padded with zero codes to whole blocks of kRunBlockFloats (one AVX2 register), so the
-  // loop has no remainder (a node of fewer floats has unpadded runs).
+  // loop has no remainder (a node of fewer floats has unpadded runs; a padded run at the end of the
+  // mesh may start in the previous tile, on zero codes).
   static constexpr uint32_t kRunBlockFloats = 8;
   struct Run {
     uint32_t first_float, float_count, code_offset;
-    float scale;  // metres per code unit, > 0
+    float scale;      // metres per code unit, > 0
+    uint32_t target;  // the target whose weight scales it
   };
-  std::vector<uint32_t> run_offsets;  // #T + 1 into runs
+  std::vector<uint32_t> tile_run_offsets;  // #tiles + 1 into runs (int16 codes in run_codes)
   std::vector<Run> runs;
-  std::vector<int16_t> run_codes;        // the int16 runs' codes
+  std::vector<int16_t> run_codes;
   // The int8 runs (code_offset into run_codes8) and the float runs (code_offset into float_run_deltas,
-  // scale 1).
-  std::vector<uint32_t> run8_offsets;  // #T + 1 into runs8
+  // scale 1), tile by tile the same way.
+  std::vector<uint32_t> tile_run8_offsets;
   std::vector<Run> runs8;
   std::vector<int8_t> run_codes8;
-  std::vector<uint32_t> float_run_offsets;  // #T + 1 into float_runs
+  std::vector<uint32_t> tile_float_run_offsets;
   std::vector<Run> float_runs;
   std::vector<float> float_run_deltas;  // metres
+  // #tiles + 1 into the node's corrective vertices: those of tile i.
+  std::vector<uint32_t> tile_corrective_offsets;
   std::vector<float> target_max_error_m;  // #T: the quantization bound above, metres
   // #T: a weight with |w| below this is skipped (|w| x the target's largest |component| is then under
   // target_max_error_m); 0 for a target that moves nothing.
