@@ -3,7 +3,9 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,25 @@ int run_step(const char* title, int (*command)(int, char**), std::vector<std::st
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("   (%.2f s)\n", s);
   return rc;
+}
+
+// Runs the viewer's headless build (samples/viewer, ORIS_VIEWER_HEADLESS_EXE: set by its CMake when the
+// viewer is built) with `args`; returns its exit status, or -1 when this build has no viewer.
+int run_viewer_step(const char* title, const std::vector<std::string>& args) {
+#ifdef ORIS_VIEWER_HEADLESS_EXE
+  std::string command = "'" + std::string(ORIS_VIEWER_HEADLESS_EXE) + "'";
+  for (const std::string& a : args) command += " '" + a + "'";  // demo paths: no quotes in them
+  std::printf("== %s\n", title);
+  std::fflush(stdout);
+  const auto start = std::chrono::steady_clock::now();
+  const int status = std::system(command.c_str());
+  std::printf("   (%.2f s)\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return status == 0 ? 0 : 1;
+#else
+  (void)title;
+  (void)args;
+  return -1;
+#endif
 }
 
 // A small animator layer for the demo's override render: the jaw held shut over the speech, a smile
@@ -149,6 +170,21 @@ int run_demo(int argc, char** argv) {
                          overrides, "--out", (out / "actor-66-overrides.png").string(), "--size", "384x384"}))
     return rc;
 
+  const std::string viewer_script = (out / "viewer-script.txt").string();
+  {
+    std::ofstream script(viewer_script);  // the viewer's scripted input (samples/viewer/viewer_script.h)
+    script << "view both\nselect jawOpen\n";
+    if (!script) {
+      std::fprintf(stderr, "oris demo: %s: cannot write\n", viewer_script.c_str());
+      return 1;
+    }
+  }
+  const int viewer = run_viewer_step(
+      "the viewer at frame 66, actor and creature, with the overrides (oris-viewer --screenshot, OSMesa)",
+      {both, "--overrides", overrides, "--frame", "66", "--script", viewer_script, "--screenshot",
+       (out / "viewer-66.png").string()});
+  if (viewer > 0) return viewer;
+
   std::printf("\nDone. In %s:\n", out.string().c_str());
   std::printf("  %-34s the procedural face rig (glTF 2.0, morph targets)\n", "procedural.glb");
   std::printf("  %-34s its rig description (markers, contours, corneas, border)\n", "procedural.rig.json");
@@ -170,7 +206,12 @@ int run_demo(int argc, char** argv) {
   std::printf("  %-34s every creature frame, baked by the runtime\n", "creature-baked.pc2");
   std::printf("  %-34s actor and creature at frames 36 and 66, front and mouth\n", "{actor,creature}-{36,66}-*.png");
   std::printf("  %-34s animator overrides, and frame 66 rendered with them\n", "overrides.json, actor-66-overrides.png");
-  std::printf("\nNot built yet: the viewer (issue 8).\n");
+  if (viewer == 0)
+    std::printf("  %-34s the viewer's picture of frame 66 (panels included, viewer-script.txt); open it with\n"
+                "  %-34s oris-viewer %s --overrides %s\n",
+                "viewer-66.png", "", both.c_str(), overrides.c_str());
+  else
+    std::printf("\nThis build has no viewer (samples/viewer needs GLFW, Dear ImGui and OSMesa).\n");
   return 0;
 }
 

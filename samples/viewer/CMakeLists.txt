@@ -51,3 +51,9 @@ target_link_libraries(oris-viewer PRIVATE oris_viewer_core PkgConfig::ORIS_GLFW 
 add_executable(oris-viewer-headless main_headless.cpp)
 target_link_libraries(oris-viewer-headless PRIVATE oris_viewer_core oris_render)
 add_dependencies(oris-viewer oris-viewer-headless)  # --screenshot runs it from the same folder
+
+# `oris demo` ends with a viewer screenshot of its clip.
+if(TARGET oris)
+  target_compile_definitions(oris PRIVATE ORIS_VIEWER_HEADLESS_EXE="$<TARGET_FILE:oris-viewer-headless>")
+  add_dependencies(oris oris-viewer-headless)
+endif()
