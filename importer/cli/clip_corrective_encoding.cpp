@@ -1,6 +1,7 @@
 #include "clip_corrective_encoding.h"
 
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace oris::cli {
@@ -48,7 +49,10 @@ ClipCorrectiveSummary encode_clip_correctives(gltf::Clip& clip, const ClipCorrec
   return encode_clip_correctives(static_cast<gltf::ClipNode&>(clip), clip.frame_count, options);
 }
 
-ClipCorrectiveSummary encode_clip_correctives(gltf::ClipNode& clip, int frame_count,
+namespace {
+
+// frames: where the deltas are read from; null: clip.correctives->deltas.
+ClipCorrectiveSummary encode_node_correctives(gltf::ClipNode& clip, int frame_count, const CorrectiveFrames* frames,
                                               const ClipCorrectiveOptions& options) {
   if (!clip.correctives) throw std::invalid_argument("encode_clip_correctives: the clip has no correctives");
   if (options.codec != "raw" && options.codec != "pca_residual")
@@ -61,9 +65,15 @@ ClipCorrectiveSummary encode_clip_correctives(gltf::ClipNode& clip, int frame_co
   s.raw_bytes = static_cast<size_t>(frame_count) * c.vertices.size() * 12;
   s.stored_bytes = s.raw_bytes;
   s.portable = options.encode.portable;
+  if (frames && options.codec == "raw") {  // the clip stores the deltas themselves
+    c.deltas.resize(size_t(frames->frame_count()) * frames->floats_per_frame());
+    frames->read(0, frames->frame_count(), c.deltas.data());
+    frames = nullptr;
+  }
   if (options.codec == "raw" && !options.encode.portable) return s;  // nothing to encode
 
-  const EncodedCorrectives encoded = encode_correctives(c.vertices, frame_count, c.deltas, options.encode);
+  const EncodedCorrectives encoded = frames ? encode_correctives(c.vertices, *frames, options.encode)
+                                            : encode_correctives(c.vertices, frame_count, c.deltas, options.encode);
   s.encode_ms = encoded.encode_seconds * 1000.0;
   if (options.codec == "pca_residual") {
     s.rank = encoded.rank;
@@ -109,6 +119,22 @@ ClipCorrectiveSummary encode_clip_correctives(gltf::ClipNode& clip, int frame_co
     s.portable_tolerance_mm = options.encode.portable_tolerance_mm;
   }
   return s;
+}
+
+}  // namespace
+
+ClipCorrectiveSummary encode_clip_correctives(gltf::ClipNode& clip, int frame_count,
+                                              const ClipCorrectiveOptions& options) {
+  return encode_node_correctives(clip, frame_count, nullptr, options);
+}
+
+ClipCorrectiveSummary encode_clip_correctives(gltf::Clip& clip, const CorrectiveFrames& frames,
+                                              const ClipCorrectiveOptions& options) {
+  if (frames.frame_count() != clip.frame_count)
+    throw std::invalid_argument("encode_clip_correctives: the spilled correctives have " +
+                                std::to_string(frames.frame_count()) + " frames, the clip " +
+                                std::to_string(clip.frame_count));
+  return encode_node_correctives(clip, clip.frame_count, &frames, options);
 }
 
 }  // namespace oris::cli

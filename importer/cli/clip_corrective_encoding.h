@@ -51,5 +51,10 @@ ClipCorrectiveSummary encode_clip_correctives(gltf::Clip& clip, const ClipCorrec
 // The same for any node of a clip of `frame_count` frames (the creature's, in `oris retarget`).
 ClipCorrectiveSummary encode_clip_correctives(gltf::ClipNode& node, int frame_count,
                                               const ClipCorrectiveOptions& options);
+// The same with the deltas read from `frames` (frames.frame_count() frames; clip.correctives holds the
+// vertices, its deltas empty): a long shot's spilled correctives. Codec "raw" reads them all into
+// clip.correctives (the clip stores them so); "pca_residual" never holds more than the encoder's chunks.
+ClipCorrectiveSummary encode_clip_correctives(gltf::Clip& clip, const CorrectiveFrames& frames,
+                                              const ClipCorrectiveOptions& options);
 
 }  // namespace oris::cli

@@ -23,6 +23,8 @@
 #include "oris/corrective_stream.h"
 #include "oris/importer/atomic_file.h"
 #include "oris/importer/capture_io.h"
+#include "oris/importer/capture_reader.h"
+#include "oris/importer/corrective_frames.h"
 #include "oris/importer/input_error.h"
 #include "oris/importer/point_cache_io.h"
 #include "oris/importer/progress.h"
@@ -62,9 +64,11 @@ std::vector<std::string> holdout_names(const std::string& value, const RigDescri
   return names;
 }
 
-// The solve keeps every frame's weights (float in the clip, double in the CSV table) and raw
-// corrective (#C x 3 floats) until it writes the clip. A frame range that cannot fit in this machine's
-// memory (a hostile frame_count such as 10^9) is refused before anything is allocated, naming the field.
+// The solve keeps every frame's weights (float in the clip, double in the CSV table) until it writes
+// the clip; the correctives go to a temporary file frame by frame (CorrectiveSpillFile) and are encoded
+// from it, except with --corrective-codec raw, where the clip holds them (#C x 3 floats a frame). A frame
+// range that cannot fit in this machine's memory (a hostile frame_count such as 10^9) is refused before
+// anything is allocated, naming the field.
 void require_shot_fits_in_memory(const std::string& capture_path, bool chunked, int frame_count, size_t shapes,
                                  size_t corrective_vertices) {
   const double bytes = static_cast<double>(frame_count) *
@@ -190,8 +194,19 @@ int run_solve(int argc, char** argv) {
   const BlendshapeRig& rig = loaded.rig;
   const RigDescription& desc = loaded.description;
   if (args.has("holdout-markers")) options.holdout_markers = holdout_names(args.get("holdout-markers"), desc);
-  const Capture capture = read_capture(capture_path);
+  // The capture is read frame by frame, twice: once to check every frame (against the rig too) before
+  // anything is solved, once for the solve, so a long shot is never in memory (capture_reader.h).
+  CaptureReader frames(capture_path);
+  const Capture capture = frames.header();  // frames empty
   if (capture.frame_count < 1) throw InputError(capture_path, "frame_count", "expected at least one frame");
+  {
+    CaptureFrame frame;
+    while (frames.next(frame)) {
+      validate_capture_frame_against_rig(frame, frames.frames_read() - 1, desc, capture_path);
+      if (frames.frames_read() % 256 == 0) throw_if_interrupted("oris solve", "while reading the capture");
+    }
+    frames.rewind();
+  }
 
   int first = capture.first_frame, last = capture.first_frame + capture.frame_count - 1;
   if (args.has("frames")) {
@@ -217,7 +232,7 @@ int run_solve(int argc, char** argv) {
   const auto shapes = static_cast<size_t>(rig.shape_count());
   const size_t corrective_count = solver.corrective_vertices().size();
   require_shot_fits_in_memory(capture_path, args.has("frames"), frame_count, shapes,
-                              options.correctives ? corrective_count : 0);
+                              options.correctives && codec.codec == "raw" ? corrective_count : 0);
   gltf::Clip clip;
   clip.mesh = rig_gltf_mesh(rig, desc.unit_m, "actor", rig_path);  // metres
   clip.mesh.unit_m = 1.0;
@@ -226,10 +241,12 @@ int run_solve(int argc, char** argv) {
   clip.start_frame = first;
   clip.frame_count = frame_count;
   clip.weights.reserve(static_cast<size_t>(frame_count) * shapes);
+  std::unique_ptr<CorrectiveSpillFile> spill;  // every emitted frame's corrective, #C x 3 floats, metres
+  std::vector<float> spill_frame(corrective_count * 3);
   if (options.correctives) {
     clip.correctives.emplace();
     for (int v : solver.corrective_vertices()) clip.correctives->vertices.push_back(static_cast<uint32_t>(v));
-    clip.correctives->deltas.reserve(static_cast<size_t>(frame_count) * corrective_count * 3);
+    spill = std::make_unique<CorrectiveSpillFile>(out_path + ".correctives", corrective_count * 3);
   }
   WeightsTable table;
   table.names = rig.shape_names;
@@ -237,7 +254,7 @@ int run_solve(int argc, char** argv) {
   std::unique_ptr<Pc2Writer> pc2;
   if (args.has("pc2"))
     pc2 = std::make_unique<Pc2Writer>(args.get("pc2"), rig.vertex_count(), frame_count, static_cast<float>(first));
-  SolveReport report(capture, solver, rig_path, capture_path);
+  SolveReport report(capture, solver, rig_path, capture_path, args.has("report"));
 
   int last_done = -1;                // the last frame solved, for the interrupted message
   const auto progress_text = [&] {
@@ -246,6 +263,12 @@ int run_solve(int argc, char** argv) {
   {
     Progress progress("solve", last - solve_from + 1, quiet);
     ShotState state;
+    CaptureFrame pending;  // the next listed frame not yet handed to the solver
+    bool have_pending = frames.next(pending);
+    const auto listed_frame = [&](int number) -> const CaptureFrame* {
+      while (have_pending && pending.frame < number) have_pending = frames.next(pending);
+      return have_pending && pending.frame == number ? &pending : nullptr;
+    };
     solver.solve(
         solve_from, last, state,
         [&](FrameSolve& f) {
@@ -253,23 +276,27 @@ int run_solve(int argc, char** argv) {
           table.frames.push_back(f.frame);
           table.values.row(row) = f.weights.transpose();
           for (size_t s = 0; s < shapes; ++s) clip.weights.push_back(static_cast<float>(f.weights[static_cast<Eigen::Index>(s)]));
-          if (clip.correctives)
+          if (spill) {
             for (Eigen::Index i = 0; i < f.corrective.rows(); ++i)
               for (int c = 0; c < 3; ++c)
-                clip.correctives->deltas.push_back(static_cast<float>(f.corrective(i, c) * desc.unit_m));
+                spill_frame[static_cast<size_t>(i) * 3 + static_cast<size_t>(c)] =
+                    static_cast<float>(f.corrective(i, c) * desc.unit_m);
+            spill->append(spill_frame.data());
+          }
           if (pc2) pc2->add_sample(f.mesh, desc.unit_m);
           report.add(f);
           progress.advance(1);
           last_done = f.frame;
           throw_if_interrupted("oris solve", progress_text());
         },
-        first);
+        first, listed_frame);
     progress.advance(first - solve_from);
   }
 
   if (clip.correctives) {
     try {
-      report.set_correctives(encode_clip_correctives(clip, codec));
+      spill->flush();
+      report.set_correctives(encode_clip_correctives(clip, *spill, codec));
     } catch (const std::invalid_argument& e) {  // options the encoder refuses for this shot
       throw UsageError(std::string("oris solve: ") + e.what());
     }

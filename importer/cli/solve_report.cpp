@@ -52,27 +52,31 @@ Json SolveReport::KindTotals::json() const {
           {"bundles_mm", bundles_mm.json()},       {"holdout_px", holdout_px.json()}};
 }
 
-SolveReport::SolveReport(const Capture& capture, const ShotSolver& solver, std::string rig_path, std::string capture_path)
-    : capture_(capture), solver_(solver), rig_path_(std::move(rig_path)), capture_path_(std::move(capture_path)) {}
+SolveReport::SolveReport(const Capture& capture, const ShotSolver& solver, std::string rig_path, std::string capture_path,
+                         bool keep_frames)
+    : capture_(capture), solver_(solver), rig_path_(std::move(rig_path)), capture_path_(std::move(capture_path)),
+      keep_frames_(keep_frames) {}
 
 void SolveReport::add(const FrameSolve& f) {
   ++frame_count_;
   if (f.carried) carried_.push_back(f.frame);
-  Json frame = {{"frame", f.frame}, {"carried", f.carried}, {"fit_iterations", f.fit_iterations},
-                {"contour_iterations", f.contour_iterations}};
-  Json contours = Json::array();
-  for (const ContourChoiceReport& c : f.contour_choices)
-    contours.push_back({{"contour", c.contour},
-                        {"camera", c.camera >= 0 && c.camera < static_cast<int>(capture_.cameras.size())
-                                       ? capture_.cameras[static_cast<size_t>(c.camera)].name
-                                       : std::string()},
-                        {"candidate", c.candidate},
-                        {"silhouette_edges", c.silhouette_edges},
-                        {"fixed", c.fixed}});
-  frame["contours"] = contours;
-  frame["residuals"] = {{"fit", residuals_json(f.fit_residuals)}, {"final", residuals_json(f.final_residuals)}};
-  frame["ms"] = times_json(f.times, 1.0);
-  frames_.push_back(std::move(frame));
+  if (keep_frames_) {
+    Json frame = {{"frame", f.frame}, {"carried", f.carried}, {"fit_iterations", f.fit_iterations},
+                  {"contour_iterations", f.contour_iterations}};
+    Json contours = Json::array();
+    for (const ContourChoiceReport& c : f.contour_choices)
+      contours.push_back({{"contour", c.contour},
+                          {"camera", c.camera >= 0 && c.camera < static_cast<int>(capture_.cameras.size())
+                                         ? capture_.cameras[static_cast<size_t>(c.camera)].name
+                                         : std::string()},
+                          {"candidate", c.candidate},
+                          {"silhouette_edges", c.silhouette_edges},
+                          {"fixed", c.fixed}});
+    frame["contours"] = contours;
+    frame["residuals"] = {{"fit", residuals_json(f.fit_residuals)}, {"final", residuals_json(f.final_residuals)}};
+    frame["ms"] = times_json(f.times, 1.0);
+    frames_.push_back(std::move(frame));
+  }
   if (!f.carried) {
     fit_totals_.add(f.fit_residuals);
     final_totals_.add(f.final_residuals);

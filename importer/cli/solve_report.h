@@ -17,7 +17,10 @@ namespace oris::cli {
 
 class SolveReport {
  public:
-  SolveReport(const Capture& capture, const ShotSolver& solver, std::string rig_path, std::string capture_path);
+  // keep_frames: keep every frame's entry for json() (false: only the totals, so a long shot's summary
+  // does not grow with it; json()'s "frames" is then empty).
+  SolveReport(const Capture& capture, const ShotSolver& solver, std::string rig_path, std::string capture_path,
+              bool keep_frames = true);
 
   void add(const FrameSolve& frame);  // in frame order
   // After the solve: how the clip stores the correctives (the report's "correctives"; null when none)
@@ -48,6 +51,7 @@ class SolveReport {
   const Capture& capture_;
   const ShotSolver& solver_;
   std::string rig_path_, capture_path_;
+  bool keep_frames_ = true;
   nlohmann::ordered_json frames_ = nlohmann::ordered_json::array();
   std::vector<int> carried_;
   KindTotals fit_totals_, final_totals_;

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <set>
 
+#include "capture_json.h"
 #include "json_fields.h"
 #include "oris/importer/atomic_file.h"
 #include "oris/importer/input_error.h"
@@ -31,7 +32,11 @@ std::string curve_path(size_t f, size_t c) {
   return element_path(member_path(frame_path(f), "curves"), c);
 }
 
+}  // namespace
+
 // ---- Parsing (types) ----
+
+namespace {
 
 Camera parse_camera(const JsonField& f) {
   Camera camera;
@@ -48,6 +53,8 @@ Camera parse_camera(const JsonField& f) {
   return camera;
 }
 
+}  // namespace
+
 std::vector<Camera> parse_camera_list(const JsonField& root) {
   const JsonField cameras = root.required("cameras");
   std::vector<Camera> out;
@@ -55,12 +62,16 @@ std::vector<Camera> parse_camera_list(const JsonField& root) {
   return out;
 }
 
+namespace {
+
 Eigen::Vector2d parse_pixel(const JsonField& f) {
   const auto p = f.as_double_array<2>();
   return {p[0], p[1]};
 }
 
-CaptureFrame parse_frame(const JsonField& f) {
+}  // namespace
+
+CaptureFrame parse_capture_frame(const JsonField& f) {
   CaptureFrame frame;
   frame.frame = f.required("frame").as_int();
   if (auto markers = f.optional("markers")) {
@@ -90,6 +101,18 @@ CaptureFrame parse_frame(const JsonField& f) {
   }
   return frame;
 }
+
+Capture parse_capture_header(const JsonField& root) {
+  json::check_header(root, kCaptureFormat, kVersion);
+  Capture capture;
+  capture.fps = root.required("fps").as_double();
+  capture.first_frame = root.required("first_frame").as_int();
+  capture.frame_count = root.required("frame_count").as_int();
+  capture.cameras = parse_camera_list(root);
+  return capture;
+}
+
+namespace {
 
 // ---- Checks ----
 
@@ -187,63 +210,62 @@ constexpr const char* kWrittenValue = "(value being written)";
 
 }  // namespace
 
-void validate_capture(const Capture& capture, const std::string& file) {
+void validate_capture_header(const Capture& capture, const std::string& file) {
   if (!std::isfinite(capture.fps) || capture.fps <= 0.0)
     throw InputError(file, "fps", "expected frames per second > 0, got " + message_number(capture.fps));
   if (capture.frame_count <= 0)
     throw InputError(file, "frame_count", "expected a frame count > 0, got " + std::to_string(capture.frame_count));
   check_camera_list(capture.cameras, file);
+}
 
+void validate_capture_frame(const Capture& capture, const CaptureFrame& frame, size_t f, const CaptureFrame* previous,
+                            const std::string& file) {
   const std::int64_t first = capture.first_frame;
   const std::int64_t last = first + capture.frame_count - 1;
+  const std::string path = frame_path(f);
+  if (frame.frame < first || frame.frame > last)
+    throw InputError(file, member_path(path, "frame"),
+                     "expected a frame number in [first_frame, first_frame + frame_count - 1] = [" +
+                         std::to_string(first) + ", " + std::to_string(last) + "], got " + std::to_string(frame.frame));
+  if (previous && frame.frame <= previous->frame)
+    throw InputError(file, member_path(path, "frame"),
+                     "expected frames in strictly increasing order: frame " + std::to_string(frame.frame) +
+                         (frame.frame == previous->frame ? " repeats" : " comes after") + " frame " +
+                         std::to_string(previous->frame));
+  const std::string markers_path = member_path(path, "markers");
+  for (const auto& [camera, markers] : frame.markers) {
+    const std::string camera_path = member_path(markers_path, camera);
+    check_known_camera(capture, camera, file, camera_path);
+    for (const auto& [name, pixel] : markers) {
+      if (name.empty()) throw InputError(file, camera_path, "expected non-empty marker names");
+      check_pixel(pixel, file, member_path(camera_path, name));
+    }
+  }
+  for (const auto& [name, position] : frame.bundles) {
+    if (name.empty()) throw InputError(file, member_path(path, "bundles"), "expected non-empty marker names");
+    if (!position.allFinite())
+      throw InputError(file, member_path(member_path(path, "bundles"), name), "expected a finite rig-space point [x, y, z]");
+  }
+  for (size_t c = 0; c < frame.curves.size(); ++c) check_curve(capture, frame.curves[c], file, curve_path(f, c));
+}
+
+void validate_capture(const Capture& capture, const std::string& file) {
+  validate_capture_header(capture, file);
   if (capture.frames.size() > static_cast<size_t>(capture.frame_count))
     throw InputError(file, "frame_count",
                      "expected at least the " + std::to_string(capture.frames.size()) + " frames listed, got " +
                          std::to_string(capture.frame_count));
-  for (size_t f = 0; f < capture.frames.size(); ++f) {
-    const CaptureFrame& frame = capture.frames[f];
-    const std::string path = frame_path(f);
-    if (frame.frame < first || frame.frame > last)
-      throw InputError(file, member_path(path, "frame"),
-                       "expected a frame number in [first_frame, first_frame + frame_count - 1] = [" +
-                           std::to_string(first) + ", " + std::to_string(last) + "], got " +
-                           std::to_string(frame.frame));
-    if (f > 0 && frame.frame <= capture.frames[f - 1].frame)
-      throw InputError(file, member_path(path, "frame"),
-                       "expected frames in strictly increasing order: frame " + std::to_string(frame.frame) +
-                           (frame.frame == capture.frames[f - 1].frame ? " repeats" : " comes after") + " frame " +
-                           std::to_string(capture.frames[f - 1].frame));
-    const std::string markers_path = member_path(path, "markers");
-    for (const auto& [camera, markers] : frame.markers) {
-      const std::string camera_path = member_path(markers_path, camera);
-      check_known_camera(capture, camera, file, camera_path);
-      for (const auto& [name, pixel] : markers) {
-        if (name.empty()) throw InputError(file, camera_path, "expected non-empty marker names");
-        check_pixel(pixel, file, member_path(camera_path, name));
-      }
-    }
-    for (const auto& [name, position] : frame.bundles) {
-      if (name.empty()) throw InputError(file, member_path(path, "bundles"), "expected non-empty marker names");
-      if (!position.allFinite())
-        throw InputError(file, member_path(member_path(path, "bundles"), name),
-                         "expected a finite rig-space point [x, y, z]");
-    }
-    for (size_t c = 0; c < frame.curves.size(); ++c) check_curve(capture, frame.curves[c], file, curve_path(f, c));
-  }
+  for (size_t f = 0; f < capture.frames.size(); ++f)
+    validate_capture_frame(capture, capture.frames[f], f, f > 0 ? &capture.frames[f - 1] : nullptr, file);
 }
 
 Capture parse_capture(const std::string& json_text, const std::string& path_for_errors) {
   const nlohmann::json doc = json::parse_json(json_text, path_for_errors);
   const JsonField root(doc, path_for_errors, "");
-  json::check_header(root, kCaptureFormat, kVersion);
-  Capture capture;
-  capture.fps = root.required("fps").as_double();
-  capture.first_frame = root.required("first_frame").as_int();
-  capture.frame_count = root.required("frame_count").as_int();
-  capture.cameras = parse_camera_list(root);
+  Capture capture = parse_capture_header(root);
   const JsonField frames = root.required("frames");
   capture.frames.reserve(frames.array_size());
-  for (size_t f = 0; f < frames.array_size(); ++f) capture.frames.push_back(parse_frame(frames.element(f)));
+  for (size_t f = 0; f < frames.array_size(); ++f) capture.frames.push_back(parse_capture_frame(frames.element(f)));
   validate_capture(capture, path_for_errors);
   return capture;
 }
@@ -252,29 +274,30 @@ Capture read_capture(const std::string& path) {
   return parse_capture(read_file(path), path);
 }
 
-void validate_capture_against_rig(const Capture& capture, const RigDescription& desc, const std::string& file) {
+void validate_capture_frame_against_rig(const CaptureFrame& frame, size_t f, const RigDescription& desc,
+                                        const std::string& file) {
   std::set<std::string> markers;
   for (const MarkerPoint& m : desc.markers) markers.insert(m.name);
-  auto check_marker = [&](const std::string& name, const std::string& path) {
+  const auto check_marker = [&](const std::string& name, const std::string& path) {
     if (!markers.count(name))
       throw InputError(file, path,
                        "expected a marker of the rig description (" + std::to_string(markers.size()) +
                            " markers), unknown marker \"" + name + "\"");
   };
-  for (size_t f = 0; f < capture.frames.size(); ++f) {
-    const CaptureFrame& frame = capture.frames[f];
-    for (const auto& [camera, on_camera] : frame.markers)
-      for (const auto& [name, pixel] : on_camera)
-        check_marker(name, member_path(member_path(member_path(frame_path(f), "markers"), camera), name));
-    for (const auto& [name, position] : frame.bundles)
-      check_marker(name, member_path(member_path(frame_path(f), "bundles"), name));
-    for (size_t c = 0; c < frame.curves.size(); ++c) {
-      const std::string& contour = frame.curves[c].contour;
-      if (!desc.contours.count(contour))
-        throw InputError(file, member_path(curve_path(f, c), "contour"),
-                         "expected a contour the rig description has, unknown contour \"" + contour + "\" in this rig");
-    }
+  for (const auto& [camera, on_camera] : frame.markers)
+    for (const auto& [name, pixel] : on_camera)
+      check_marker(name, member_path(member_path(member_path(frame_path(f), "markers"), camera), name));
+  for (const auto& [name, position] : frame.bundles) check_marker(name, member_path(member_path(frame_path(f), "bundles"), name));
+  for (size_t c = 0; c < frame.curves.size(); ++c) {
+    const std::string& contour = frame.curves[c].contour;
+    if (!desc.contours.count(contour))
+      throw InputError(file, member_path(curve_path(f, c), "contour"),
+                       "expected a contour the rig description has, unknown contour \"" + contour + "\" in this rig");
   }
+}
+
+void validate_capture_against_rig(const Capture& capture, const RigDescription& desc, const std::string& file) {
+  for (size_t f = 0; f < capture.frames.size(); ++f) validate_capture_frame_against_rig(capture.frames[f], f, desc, file);
 }
 
 std::string format_capture(const Capture& capture) {

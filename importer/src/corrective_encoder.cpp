@@ -5,6 +5,8 @@
 // matrix X X^T (double eigen-decomposition), the right singular vectors V = X^T U / sigma (3C x R) and
 // the projections X V (frames x R). Every parallel loop runs over chunks whose bounds do not depend on
 // the thread count and each chunk writes only its own outputs, so the bytes are the same for any count.
+// The frames are never all in memory: each pass reads its chunk from the CorrectiveFrames source and
+// centres it there; the errors' p99 is selected exactly in two passes (a histogram of the float bits).
 #include "oris/importer/corrective_encoder.h"
 
 #include <Eigen/Dense>
@@ -13,6 +15,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <functional>
 #include <limits>
@@ -30,6 +33,7 @@ using RowMatrixF = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 
 constexpr int kGramTileFrames = 128;       // Gram matrix tiles: 128 x 128 frames
 constexpr int kFrameChunk = 8;             // frames per chunk of per-frame work
+constexpr int kMeasureChunk = 64;          // frames per chunk of the error measurements (any size gives the same)
 constexpr Eigen::Index kFloatChunk = 4096; // of the 3C dimension, per chunk of the basis product
 constexpr int kMaxBasisFrames = 1024;      // longer shots take their basis from evenly spaced frames
 constexpr double kEigenFloor = 1e-10;      // basis columns need eigenvalue > kEigenFloor x the largest
@@ -72,7 +76,7 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("encode_correctives: " + what);
 }
 
-void check_arguments(const std::vector<uint32_t>& vertices, int frame_count, const std::vector<float>& deltas,
+void check_arguments(const std::vector<uint32_t>& vertices, int frame_count, size_t floats,
                      const CorrectiveEncodeOptions& o) {
   require(!vertices.empty() && vertices.size() <= CorrectiveStream::kMaxVertices,
           "expected 1 .. 2^24 corrective vertices, got " + std::to_string(vertices.size()));
@@ -80,11 +84,8 @@ void check_arguments(const std::vector<uint32_t>& vertices, int frame_count, con
     require(vertices[i] > vertices[i - 1], "vertices[" + std::to_string(i) + "]: expected strictly increasing indices");
   require(frame_count >= 1 && uint32_t(frame_count) <= CorrectiveStream::kMaxFrames,
           "frame_count: expected 1 .. 2^24, got " + std::to_string(frame_count));
-  const size_t expected = size_t(frame_count) * vertices.size() * 3;
-  require(deltas.size() == expected, "deltas: expected frame_count x C x 3 = " + std::to_string(expected) +
-                                         " floats, got " + std::to_string(deltas.size()));
-  for (size_t i = 0; i < deltas.size(); ++i)
-    require(std::isfinite(deltas[i]), "deltas[" + std::to_string(i) + "]: expected a finite value");
+  require(floats == vertices.size() * 3, "frames: expected C x 3 = " + std::to_string(vertices.size() * 3) +
+                                             " floats a frame, got " + std::to_string(floats));
   const int max_rank = int(CorrectiveStream::kMaxRank);
   require(std::isfinite(o.tolerance_mm) && o.tolerance_mm > 0, "tolerance_mm: expected a finite value > 0");
   require(std::isnormal(float(2e-3 * o.tolerance_mm / std::sqrt(3.0) * 0.999)),
@@ -100,13 +101,71 @@ void check_arguments(const std::vector<uint32_t>& vertices, int frame_count, con
   require(o.threads >= 1 && o.threads <= 1024, "threads: expected 1 .. 1024");
 }
 
-// Per-vertex Euclidean errors (mm) -> max and p99 (the value at rank floor((n - 1) x 0.99)).
-void summarize(std::vector<float>& errors_mm, double& max_mm, double& p99_mm) {
-  if (errors_mm.empty()) return;
-  const auto p99 = errors_mm.begin() + std::ptrdiff_t(double(errors_mm.size() - 1) * 0.99);
-  std::nth_element(errors_mm.begin(), p99, errors_mm.end());
-  p99_mm = *p99;
-  max_mm = *std::max_element(p99, errors_mm.end());
+// Frames [f0, f0 + m) of the source into `out` (m x 3C), minus `mean` when it is given.
+void read_frames(const CorrectiveFrames& frames, Eigen::Index f0, Eigen::Index m, const std::vector<float>* mean,
+                 RowMatrixF& out) {
+  const Eigen::Index n = Eigen::Index(frames.floats_per_frame());
+  out.resize(m, n);
+  frames.read(int(f0), int(m), out.data());
+  if (mean) out.rowwise() -= Eigen::Map<const Eigen::RowVectorXf>(mean->data(), n);
+}
+
+// The max and the p99 (the value at rank floor((n - 1) x 0.99) in increasing order, as std::nth_element
+// picks it) of n non-negative float errors that produce(chunk, errors) makes twice, chunk by chunk,
+// without their being stored: pass 0 counts them by their top 16 bits (a non-negative float's bits
+// order as it does), pass 1 counts the low 16 bits of those in the bucket that holds the rank.
+template <typename Produce>
+void streamed_max_p99(int chunks, int threads, uint64_t n, const Produce& produce, double& max_mm, double& p99_mm) {
+  if (n == 0) return;
+  uint64_t target = uint64_t(double(n - 1) * 0.99);
+  std::vector<uint64_t> counts(65536, 0);
+  std::mutex merge;
+  uint32_t largest = 0;
+  uint32_t bucket = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    std::fill(counts.begin(), counts.end(), 0);
+    for_each_chunk(chunks, threads, [&](int chunk) {
+      std::vector<float> errors;
+      produce(chunk, errors);
+      std::vector<uint32_t> local(65536, 0);
+      uint32_t local_max = 0;
+      for (const float e : errors) {
+        uint32_t bits;
+        std::memcpy(&bits, &e, sizeof bits);
+        local_max = std::max(local_max, bits);
+        if (pass == 0) {
+          ++local[bits >> 16];
+        } else if ((bits >> 16) == bucket) {
+          ++local[bits & 0xffffu];
+        }
+      }
+      const std::lock_guard<std::mutex> lock(merge);
+      largest = std::max(largest, local_max);
+      for (size_t i = 0; i < local.size(); ++i) counts[i] += local[i];
+    });
+    // The first index whose cumulative count passes the rank (in pass 1: the rank within the bucket).
+    uint64_t cumulative = 0;
+    uint32_t found = 0;
+    for (uint32_t i = 0; i < 65536; ++i) {
+      if (cumulative + counts[i] > target) {
+        found = i;
+        break;
+      }
+      cumulative += counts[i];
+    }
+    if (pass == 0) {
+      bucket = found;
+      target -= cumulative;  // the values in lower buckets
+    } else {
+      const uint32_t bits = (bucket << 16) | found;
+      float value;
+      std::memcpy(&value, &bits, sizeof value);
+      p99_mm = value;
+    }
+  }
+  float value;
+  std::memcpy(&value, &largest, sizeof value);
+  max_mm = value;
 }
 
 float error_mm(const float* a, const float* b) {
@@ -119,9 +178,8 @@ float error_mm(const float* a, const float* b) {
 
 struct ShotPca {
   std::vector<float> mean;  // 3C, metres (as stored in the stream)
-  RowMatrixF centred;       // frames x 3C, metres: input - mean
   Eigen::MatrixXf basis;    // 3C x R: right singular vectors, by decreasing singular value
-  Eigen::MatrixXf coefficients;  // frames x R: centred x basis
+  Eigen::MatrixXf coefficients;  // frames x R: centred frames x basis
 };
 
 // Lower-triangular tiles of x x^T (x: n x 3C), each a float product of fixed size; double result.
@@ -144,29 +202,44 @@ Eigen::MatrixXd gram_matrix(const RowMatrixF& x, int threads) {
   return gram;
 }
 
-// The mean, the centred frames and up to `wanted` basis columns (fewer when the shot has fewer frames
-// or fewer directions with a non-negligible singular value).
-ShotPca shot_pca(int frame_count, size_t floats, const std::vector<float>& deltas, int wanted, int threads) {
+// The mean and up to `wanted` basis columns (fewer when the shot has fewer frames or fewer directions
+// with a non-negligible singular value), and every frame's coefficients.
+ShotPca shot_pca(const CorrectiveFrames& frames, int wanted, int threads) {
   ShotPca pca;
+  const int frame_count = frames.frame_count();
+  const size_t floats = frames.floats_per_frame();
   const Eigen::Index n = Eigen::Index(floats);
-  Eigen::Map<const RowMatrixF> x(deltas.data(), frame_count, n);
+  // The mean (frames summed in order, in double), checking every value is finite.
   std::vector<double> sum(floats, 0.0);
-  for (int f = 0; f < frame_count; ++f)
-    for (size_t j = 0; j < floats; ++j) sum[j] += double(x(f, Eigen::Index(j)));
+  RowMatrixF chunk;
+  for (int f0 = 0; f0 < frame_count; f0 += kFrameChunk) {
+    const int m = std::min(kFrameChunk, frame_count - f0);
+    read_frames(frames, f0, m, nullptr, chunk);
+    for (int f = 0; f < m; ++f)
+      for (size_t j = 0; j < floats; ++j) {
+        const float value = chunk(f, Eigen::Index(j));
+        if (!std::isfinite(value))
+          require(false, "deltas[" + std::to_string(size_t(f0 + f) * floats + j) + "]: expected a finite value");
+        sum[j] += double(value);
+      }
+  }
   pca.mean.resize(floats);
   for (size_t j = 0; j < floats; ++j) pca.mean[j] = float(sum[j] / frame_count);
-  const Eigen::Map<const Eigen::RowVectorXf> mean(pca.mean.data(), n);
-  pca.centred = x.rowwise() - mean;
+  std::vector<double>().swap(sum);
 
-  // Basis frames: all of them, or kMaxBasisFrames evenly spaced ones.
+  // Basis frames: all of them, or kMaxBasisFrames evenly spaced ones, centred.
   const int basis_frames = std::min(frame_count, kMaxBasisFrames);
-  RowMatrixF subsample;
+  RowMatrixF xb;
   if (basis_frames < frame_count) {
-    subsample.resize(basis_frames, n);
-    for (int i = 0; i < basis_frames; ++i)
-      subsample.row(i) = pca.centred.row(Eigen::Index(int64_t(i) * (frame_count - 1) / (basis_frames - 1)));
+    xb.resize(basis_frames, n);
+    RowMatrixF one;
+    for (int i = 0; i < basis_frames; ++i) {
+      read_frames(frames, Eigen::Index(int64_t(i) * (frame_count - 1) / (basis_frames - 1)), 1, &pca.mean, one);
+      xb.row(i) = one.row(0);
+    }
+  } else {
+    read_frames(frames, 0, frame_count, &pca.mean, xb);
   }
-  const RowMatrixF& xb = basis_frames < frame_count ? subsample : pca.centred;
 
   int rank = std::min(wanted, basis_frames - 1);
   Eigen::MatrixXf scaled_u(basis_frames, 0);  // left singular vectors / sigma
@@ -191,9 +264,12 @@ ShotPca shot_pca(int frame_count, size_t floats, const std::vector<float>& delta
     const Eigen::Index j0 = Eigen::Index(c) * kFloatChunk, m = std::min(kFloatChunk, n - j0);
     pca.basis.middleRows(j0, m) = xb.middleCols(j0, m).transpose() * scaled_u;
   });
+  RowMatrixF().swap(xb);
   for_each_chunk(chunk_count(frame_count, kFrameChunk), threads, [&](int c) {
     const Eigen::Index f0 = Eigen::Index(c) * kFrameChunk, m = std::min<Eigen::Index>(kFrameChunk, frame_count - f0);
-    pca.coefficients.middleRows(f0, m) = pca.centred.middleRows(f0, m) * pca.basis;
+    RowMatrixF centred;
+    read_frames(frames, f0, m, &pca.mean, centred);
+    pca.coefficients.middleRows(f0, m) = centred * pca.basis;
   });
   return pca;
 }
@@ -264,7 +340,7 @@ struct Candidate {
 struct ExactInputs {
   int frame_count = 0;
   size_t floats = 0;  // 3C
-  const std::vector<float>* deltas = nullptr;
+  const CorrectiveFrames* frames = nullptr;
   const ShotPca* pca = nullptr;
   const StoredBasis* stored = nullptr;
   Eigen::MatrixXd projections16, projections8;  // R x frames: values16^T centred^T, values8^T centred^T
@@ -303,8 +379,9 @@ CorrectiveStream parse_or_throw(const std::string& bytes) {
 }
 
 // Coefficients (least squares against the stored basis) and each frame's residual rounded against
-// what the runtime decodes without it.
-Candidate make_candidate(const ExactInputs& in, int rank) {
+// what the runtime decodes without it. Without keep_residual only the residual's size is kept (a rank
+// being tried: a low rank's residual can be many times the chosen stream).
+Candidate make_candidate(const ExactInputs& in, int rank, bool keep_residual) {
   Candidate c;
   c.rank = rank;
   c.int16_columns = in.stored->int16_columns(rank);
@@ -339,11 +416,13 @@ Candidate make_candidate(const ExactInputs& in, int rank) {
     std::vector<float> base(in.floats);
     std::vector<int32_t> q(in.floats);
     std::vector<uint8_t>& bytes = chunk_bytes[size_t(chunk)];
-    const int f1 = std::min(in.frame_count, (chunk + 1) * kFrameChunk);
-    for (int f = chunk * kFrameChunk; f < f1; ++f) {
+    const int f0 = chunk * kFrameChunk, f1 = std::min(in.frame_count, (chunk + 1) * kFrameChunk);
+    RowMatrixF targets;
+    read_frames(*in.frames, f0, f1 - f0, nullptr, targets);
+    for (int f = f0; f < f1; ++f) {
       if (!base_stream.decode_frame_base(f, base.data()))
         throw std::runtime_error("encode_correctives: decode_frame_base failed on frame " + std::to_string(f));
-      const float* target = in.deltas->data() + size_t(f) * in.floats;
+      const float* target = targets.data() + size_t(f - f0) * in.floats;
       for (size_t j = 0; j < in.floats; ++j) {
         const double units = std::round((double(target[j]) - double(base[j])) / step);
         if (!(std::abs(units) <= kMaxResidualCode))
@@ -351,25 +430,33 @@ Candidate make_candidate(const ExactInputs& in, int rank) {
                                       std::to_string(units) + " grid steps, at most 2^24 - 1 fit)");
         q[j] = int32_t(units);
       }
+      if (!keep_residual) bytes.clear();
       const size_t before = bytes.size();
       append_frame_residual(q, bytes);
       frame_bytes[size_t(f)] = uint32_t(bytes.size() - before);
     }
   });
   size_t total = 0;
-  for (const auto& bytes : chunk_bytes) total += bytes.size();
+  for (const uint32_t bytes : frame_bytes) total += bytes;
   if (total > std::numeric_limits<uint32_t>::max())
     throw std::invalid_argument("encode_correctives: the residual exceeds 4 GiB (tolerance_mm too small)");
-  c.residual.reserve(total);
-  for (const auto& bytes : chunk_bytes) c.residual.insert(c.residual.end(), bytes.begin(), bytes.end());
+  if (keep_residual) {
+    c.residual.reserve(total);
+    for (auto& bytes : chunk_bytes) {
+      c.residual.insert(c.residual.end(), bytes.begin(), bytes.end());
+      std::vector<uint8_t>().swap(bytes);
+    }
+  }
   c.offsets.assign(size_t(in.frame_count) + 1, 0);
   for (int f = 0; f < in.frame_count; ++f) c.offsets[size_t(f) + 1] = c.offsets[size_t(f)] + frame_bytes[size_t(f)];
-  c.size = base_bytes.size() - size_t(in.frame_count) + c.residual.size();
+  c.size = base_bytes.size() - size_t(in.frame_count) + total;
   return c;
 }
 
-void encode_exact(const std::vector<float>& deltas, int frame_count, size_t floats, const ShotPca& pca,
-                  const CorrectiveEncodeOptions& options, EncodedCorrectives& out) {
+void encode_exact(const CorrectiveFrames& frames, const ShotPca& pca, const CorrectiveEncodeOptions& options,
+                  EncodedCorrectives& out) {
+  const int frame_count = frames.frame_count();
+  const size_t floats = frames.floats_per_frame();
   const int available = int(pca.basis.cols());
   const int largest = std::min(options.rank >= 0 ? options.rank : options.max_rank, available);
   const StoredBasis stored = store_basis(pca, largest, options.int8_budget_mm * 1e-3);
@@ -377,7 +464,7 @@ void encode_exact(const std::vector<float>& deltas, int frame_count, size_t floa
   ExactInputs in;
   in.frame_count = frame_count;
   in.floats = floats;
-  in.deltas = &deltas;
+  in.frames = &frames;
   in.pca = &pca;
   in.stored = &stored;
   in.grid_step_m = float(2e-3 * options.tolerance_mm / std::sqrt(3.0) * 0.999);
@@ -385,8 +472,10 @@ void encode_exact(const std::vector<float>& deltas, int frame_count, size_t floa
   Eigen::MatrixXf projections16(largest, frame_count), projections8(largest, frame_count);
   for_each_chunk(chunk_count(frame_count, kFrameChunk), options.threads, [&](int c) {
     const Eigen::Index f0 = Eigen::Index(c) * kFrameChunk, m = std::min<Eigen::Index>(kFrameChunk, frame_count - f0);
-    projections16.middleCols(f0, m) = (pca.centred.middleRows(f0, m) * stored.values16).transpose();
-    projections8.middleCols(f0, m) = (pca.centred.middleRows(f0, m) * stored.values8).transpose();
+    RowMatrixF centred;
+    read_frames(frames, f0, m, &pca.mean, centred);
+    projections16.middleCols(f0, m) = (centred * stored.values16).transpose();
+    projections8.middleCols(f0, m) = (centred * stored.values8).transpose();
   });
   in.projections16 = projections16.cast<double>();
   in.projections8 = projections8.cast<double>();
@@ -403,7 +492,7 @@ void encode_exact(const std::vector<float>& deltas, int frame_count, size_t floa
   size_t previous = 0;
   int growing = 0;
   for (size_t i = 0; i < ranks.size(); ++i) {
-    Candidate c = make_candidate(in, ranks[i]);
+    Candidate c = make_candidate(in, ranks[i], ranks.size() == 1);
     growing = (i > 0 && c.size > previous) ? growing + 1 : 0;
     previous = c.size;
     if (!have_best || c.size < best.size) {
@@ -412,27 +501,32 @@ void encode_exact(const std::vector<float>& deltas, int frame_count, size_t floa
     }
     if (growing >= 2) break;
   }
+  if (ranks.size() != 1) best = make_candidate(in, best.rank, true);  // the tried ranks kept sizes only
 
   out.stream = build_stream(in, best, true);
   out.rank = best.rank;
   out.int16_columns = best.int16_columns;
   out.residual_bytes = best.residual.size();
 
-  // Measure: decode every frame as the runtime does.
+  // Measure: decode every frame as the runtime does (twice: streamed_max_p99).
   const CorrectiveStream stream = parse_or_throw(out.stream);
   const size_t count = floats / 3;
-  std::vector<float> errors(size_t(frame_count) * count);
-  for_each_chunk(chunk_count(frame_count, kFrameChunk), options.threads, [&](int chunk) {
+  const auto produce = [&](int chunk, std::vector<float>& errors) {
     std::vector<float> decoded(floats);
-    const int f1 = std::min(frame_count, (chunk + 1) * kFrameChunk);
-    for (int f = chunk * kFrameChunk; f < f1; ++f) {
+    const int f0 = chunk * kMeasureChunk, f1 = std::min(frame_count, (chunk + 1) * kMeasureChunk);
+    RowMatrixF targets;
+    read_frames(frames, f0, f1 - f0, nullptr, targets);
+    errors.resize(size_t(f1 - f0) * count);
+    for (int f = f0; f < f1; ++f) {
       if (!stream.decode_frame(f, decoded.data()))
         throw std::runtime_error("encode_correctives: decode_frame failed on frame " + std::to_string(f));
-      const float* target = deltas.data() + size_t(f) * floats;
-      for (size_t i = 0; i < count; ++i) errors[size_t(f) * count + i] = error_mm(decoded.data() + 3 * i, target + 3 * i);
+      const float* target = targets.data() + size_t(f - f0) * floats;
+      for (size_t i = 0; i < count; ++i)
+        errors[size_t(f - f0) * count + i] = error_mm(decoded.data() + 3 * i, target + 3 * i);
     }
-  });
-  summarize(errors, out.max_error_mm, out.p99_error_mm);
+  };
+  streamed_max_p99(chunk_count(frame_count, kMeasureChunk), options.threads, uint64_t(frame_count) * count, produce,
+                   out.max_error_mm, out.p99_error_mm);
   if (out.max_error_mm > options.tolerance_mm)
     throw std::runtime_error("encode_correctives: measured error " + std::to_string(out.max_error_mm) +
                              " mm exceeds tolerance_mm " + std::to_string(options.tolerance_mm));
@@ -453,20 +547,30 @@ void evaluate_portable(const PortableCorrectiveTargets& p, int frame, size_t tar
   }
 }
 
-void encode_portable(const std::vector<uint32_t>& vertices, const std::vector<float>& deltas, int frame_count,
-                     const ShotPca& pca, const CorrectiveEncodeOptions& options, PortableCorrectiveTargets& out) {
+void encode_portable(const std::vector<uint32_t>& vertices, const CorrectiveFrames& frames, const ShotPca& pca,
+                     const CorrectiveEncodeOptions& options, PortableCorrectiveTargets& out) {
+  const int frame_count = frames.frame_count();
   const size_t count = vertices.size();
   const size_t floats = count * 3;
   const double tolerance_m = options.portable_tolerance_mm * 1e-3;
+  const int chunks = chunk_count(frame_count, kFrameChunk);
 
   // K: the vertices whose delta ever exceeds portable_vertex_threshold x the tolerance; elsewhere the
   // targets are zero and the error is |delta|.
   std::vector<double> largest_norm(count, 0.0);
-  for (int f = 0; f < frame_count; ++f) {
-    const float* x = deltas.data() + size_t(f) * floats;
-    for (size_t i = 0; i < count; ++i) {
-      const double n2 = double(x[3 * i]) * x[3 * i] + double(x[3 * i + 1]) * x[3 * i + 1] + double(x[3 * i + 2]) * x[3 * i + 2];
-      largest_norm[i] = std::max(largest_norm[i], std::sqrt(n2));
+  {
+    RowMatrixF chunk;
+    for (int f0 = 0; f0 < frame_count; f0 += kMeasureChunk) {
+      const int m = std::min(kMeasureChunk, frame_count - f0);
+      read_frames(frames, f0, m, nullptr, chunk);
+      for (int f = 0; f < m; ++f) {
+        const float* x = chunk.data() + size_t(f) * floats;
+        for (size_t i = 0; i < count; ++i) {
+          const double n2 =
+              double(x[3 * i]) * x[3 * i] + double(x[3 * i + 1]) * x[3 * i + 1] + double(x[3 * i + 2]) * x[3 * i + 2];
+          largest_norm[i] = std::max(largest_norm[i], std::sqrt(n2));
+        }
+      }
     }
   }
   std::vector<size_t> kept;  // indices into the C corrective vertices
@@ -482,72 +586,92 @@ void encode_portable(const std::vector<uint32_t>& vertices, const std::vector<fl
   out.vertices.clear();
   for (size_t i : kept) out.vertices.push_back(vertices[i]);
 
-  // Incremental over rank P: remaining[f] = x_f - sum_{k<P} weight_fk target_k on K (float32, K x 3),
-  // so the viewer's error is offset - remaining; the offset (mean + sum_k lo_k b_k) in double.
+  // Every rank's target, weights and offset (they depend on the PCA alone): target_k = (hi_k - lo_k) b_k
+  // on K, weight_fk = (c_fk - lo_k) / (hi_k - lo_k), offset(P) = mean + sum_{k<P} lo_k b_k (double).
   const int max_rank = std::min<int>(options.max_portable_rank, int(pca.basis.cols()));
+  std::vector<std::vector<float>> targets(static_cast<size_t>(max_rank), std::vector<float>(k_floats));
+  std::vector<std::vector<float>> target_weights(static_cast<size_t>(max_rank),
+                                                 std::vector<float>(static_cast<size_t>(frame_count)));
+  std::vector<std::vector<float>> offsets_f(static_cast<size_t>(max_rank) + 1, std::vector<float>(k_floats));  // float(offset(P))
   std::vector<double> offset(k_floats);
-  std::vector<float> remaining(size_t(frame_count) * k_floats);
   for (size_t a = 0; a < kept.size(); ++a)
-    for (size_t c = 0; c < 3; ++c) {
-      offset[3 * a + c] = pca.mean[3 * kept[a] + c];
-      for (int f = 0; f < frame_count; ++f)
-        remaining[size_t(f) * k_floats + 3 * a + c] = deltas[size_t(f) * floats + 3 * kept[a] + c];
-    }
-  std::vector<float> target(k_floats), weights(static_cast<size_t>(frame_count));
-  const int chunks = chunk_count(frame_count, kFrameChunk);
-  std::vector<float> chunk_max(static_cast<size_t>(chunks));
-
-  // With `add`, takes weights x target off every frame; returns the max error over frames and K (m).
-  const auto step = [&](bool add) {
-    std::vector<float> offset_f(k_floats);
-    for (size_t j = 0; j < k_floats; ++j) offset_f[j] = float(offset[j]);
-    for_each_chunk(chunks, options.threads, [&](int chunk) {
-      float worst = 0;
-      const int f1 = std::min(frame_count, (chunk + 1) * kFrameChunk);
-      for (int f = chunk * kFrameChunk; f < f1; ++f) {
-        float* r = remaining.data() + size_t(f) * k_floats;
-        if (add) {
-          const float w = weights[size_t(f)];
-          for (size_t j = 0; j < k_floats; ++j) r[j] -= w * target[j];
-        }
-        for (size_t j = 0; j < k_floats; j += 3) {
-          const float d0 = offset_f[j] - r[j], d1 = offset_f[j + 1] - r[j + 1], d2 = offset_f[j + 2] - r[j + 2];
-          worst = std::max(worst, d0 * d0 + d1 * d1 + d2 * d2);
-        }
-      }
-      chunk_max[size_t(chunk)] = worst;
-    });
-    return std::sqrt(double(*std::max_element(chunk_max.begin(), chunk_max.end())));
-  };
-
-  int rank = 0;
-  double error_m = std::max(outside_max_m, kept.empty() ? 0.0 : step(false));
-  std::vector<std::vector<float>> targets;
-  std::vector<std::vector<float>> target_weights;  // per target: frame_count
-  while (error_m > tolerance_m && rank < max_rank) {
+    for (size_t c = 0; c < 3; ++c) offset[3 * a + c] = pca.mean[3 * kept[a] + c];
+  for (int rank = 0; rank <= max_rank; ++rank) {
+    for (size_t j = 0; j < k_floats; ++j) offsets_f[size_t(rank)][j] = float(offset[j]);
+    if (rank == max_rank) break;
     const auto column = pca.coefficients.col(rank);
     const double lo = column.minCoeff(), range = double(column.maxCoeff()) - lo;
+    std::vector<float>& target = targets[size_t(rank)];
     for (size_t a = 0; a < kept.size(); ++a)
       for (size_t c = 0; c < 3; ++c) {
         const double b = pca.basis(Eigen::Index(3 * kept[a] + c), rank);
         target[3 * a + c] = float(range * b);
         offset[3 * a + c] += lo * b;
       }
+    std::vector<float>& weights = target_weights[size_t(rank)];
     for (int f = 0; f < frame_count; ++f) {
       const double w = range > 0 ? (double(column(f)) - lo) / range : 0.0;
       weights[size_t(f)] = std::clamp(float(w), 0.0f, 1.0f);
     }
-    targets.push_back(target);
-    target_weights.push_back(weights);
-    ++rank;
-    error_m = std::max(outside_max_m, step(true));
+  }
+
+  // The viewer's error at rank P, max over frames and K (m): remaining_f = x_f - sum_{k<P} weight_fk
+  // target_k (float32, in k order), error = offset(P) - remaining. Ranks p0 .. p1 in one pass over the frames.
+  const auto errors_m = [&](int p0, int p1) {
+    const size_t ranks = size_t(p1 - p0 + 1);
+    std::vector<float> chunk_max(size_t(chunks) * ranks, 0.0f);
+    for_each_chunk(chunks, options.threads, [&](int chunk) {
+      const int f0 = chunk * kFrameChunk, f1 = std::min(frame_count, (chunk + 1) * kFrameChunk);
+      RowMatrixF x;
+      read_frames(frames, f0, f1 - f0, nullptr, x);
+      std::vector<float> r(k_floats);
+      float* worst = chunk_max.data() + size_t(chunk) * ranks;
+      for (int f = f0; f < f1; ++f) {
+        const float* xf = x.data() + size_t(f - f0) * floats;
+        for (size_t a = 0; a < kept.size(); ++a)
+          for (size_t c = 0; c < 3; ++c) r[3 * a + c] = xf[3 * kept[a] + c];
+        for (int p = 0; p <= p1; ++p) {
+          if (p > 0) {
+            const float w = target_weights[size_t(p - 1)][size_t(f)];
+            const float* t = targets[size_t(p - 1)].data();
+            for (size_t j = 0; j < k_floats; ++j) r[j] -= w * t[j];
+          }
+          if (p < p0) continue;
+          const float* o = offsets_f[size_t(p)].data();
+          float& m = worst[p - p0];
+          for (size_t j = 0; j < k_floats; j += 3) {
+            const float d0 = o[j] - r[j], d1 = o[j + 1] - r[j + 1], d2 = o[j + 2] - r[j + 2];
+            m = std::max(m, d0 * d0 + d1 * d1 + d2 * d2);
+          }
+        }
+      }
+    });
+    std::vector<double> result(ranks, 0.0);
+    for (size_t p = 0; p < ranks; ++p) {
+      float m = 0;
+      for (int chunk = 0; chunk < chunks; ++chunk) m = std::max(m, chunk_max[size_t(chunk) * ranks + p]);
+      result[p] = std::sqrt(double(m));
+    }
+    return result;
+  };
+
+  // P: the smallest rank whose error is within the tolerance (max_rank if none is), a window of ranks a pass.
+  constexpr int kRankWindow = 16;
+  int rank = max_rank;
+  for (int p0 = 0; p0 <= max_rank && rank == max_rank; p0 += kRankWindow) {
+    const int p1 = std::min(max_rank, p0 + kRankWindow - 1);
+    const std::vector<double> window = kept.empty() ? std::vector<double>(size_t(p1 - p0 + 1), 0.0) : errors_m(p0, p1);
+    for (int p = p0; p <= p1; ++p)
+      if (std::max(outside_max_m, window[size_t(p - p0)]) <= tolerance_m) {
+        rank = p;
+        break;
+      }
   }
 
   // The stored targets and weights.
   const size_t columns = size_t(rank) + 1;
   out.deltas.assign(columns, std::vector<float>());
-  out.deltas[0].resize(k_floats);
-  for (size_t j = 0; j < k_floats; ++j) out.deltas[0][j] = float(offset[j]);
+  out.deltas[0] = offsets_f[size_t(rank)];
   for (int k = 0; k < rank; ++k) out.deltas[size_t(k) + 1] = std::move(targets[size_t(k)]);
   out.weights.assign(size_t(frame_count) * columns, 0.0f);
   for (int f = 0; f < frame_count; ++f) {
@@ -555,39 +679,51 @@ void encode_portable(const std::vector<uint32_t>& vertices, const std::vector<fl
     for (int k = 0; k < rank; ++k) out.weights[size_t(f) * columns + size_t(k) + 1] = target_weights[size_t(k)][size_t(f)];
   }
 
-  // Measure exactly as stored, over every frame and all C vertices.
+  // Measure exactly as stored, over every frame and all C vertices (twice: streamed_max_p99).
   std::vector<char> in_k(count, 0);
   for (size_t i : kept) in_k[i] = 1;
-  std::vector<float> errors(size_t(frame_count) * count);
-  for_each_chunk(chunks, options.threads, [&](int chunk) {
+  const auto produce = [&](int chunk, std::vector<float>& errors) {
+    const int f0 = chunk * kMeasureChunk, f1 = std::min(frame_count, (chunk + 1) * kMeasureChunk);
+    RowMatrixF x;
+    read_frames(frames, f0, f1 - f0, nullptr, x);
     std::vector<float> value(k_floats);
     const float zero[3] = {0, 0, 0};
-    const int f1 = std::min(frame_count, (chunk + 1) * kFrameChunk);
-    for (int f = chunk * kFrameChunk; f < f1; ++f) {
+    errors.resize(size_t(f1 - f0) * count);
+    for (int f = f0; f < f1; ++f) {
       evaluate_portable(out, f, columns, value.data());
-      const float* x = deltas.data() + size_t(f) * floats;
-      float* e = errors.data() + size_t(f) * count;
+      const float* xf = x.data() + size_t(f - f0) * floats;
+      float* e = errors.data() + size_t(f - f0) * count;
       size_t a = 0;
-      for (size_t i = 0; i < count; ++i) e[i] = error_mm(in_k[i] ? value.data() + 3 * a++ : zero, x + 3 * i);
+      for (size_t i = 0; i < count; ++i) e[i] = error_mm(in_k[i] ? value.data() + 3 * a++ : zero, xf + 3 * i);
     }
-  });
-  summarize(errors, out.max_error_mm, out.p99_error_mm);
+  };
+  streamed_max_p99(chunk_count(frame_count, kMeasureChunk), options.threads, uint64_t(frame_count) * count, produce,
+                   out.max_error_mm, out.p99_error_mm);
 }
 
 }  // namespace
 
 EncodedCorrectives encode_correctives(const std::vector<uint32_t>& vertices, int frame_count,
                                       const std::vector<float>& deltas, const CorrectiveEncodeOptions& options) {
+  if (frame_count >= 1 && !vertices.empty()) {
+    const size_t expected = size_t(frame_count) * vertices.size() * 3;
+    require(deltas.size() == expected, "deltas: expected frame_count x C x 3 = " + std::to_string(expected) +
+                                           " floats, got " + std::to_string(deltas.size()));
+  }
+  return encode_correctives(vertices, InMemoryCorrectiveFrames(deltas, frame_count, vertices.size() * 3), options);
+}
+
+EncodedCorrectives encode_correctives(const std::vector<uint32_t>& vertices, const CorrectiveFrames& frames,
+                                      const CorrectiveEncodeOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  check_arguments(vertices, frame_count, deltas, options);
-  const size_t floats = vertices.size() * 3;
+  check_arguments(vertices, frames.frame_count(), frames.floats_per_frame(), options);
   const int exact_rank = options.rank >= 0 ? options.rank : options.max_rank;
   const int wanted = std::max(exact_rank, options.portable ? options.max_portable_rank : 0);
-  const ShotPca pca = shot_pca(frame_count, floats, deltas, wanted, options.threads);
+  const ShotPca pca = shot_pca(frames, wanted, options.threads);
 
   EncodedCorrectives out;
-  encode_exact(deltas, frame_count, floats, pca, options, out);
-  if (options.portable) encode_portable(vertices, deltas, frame_count, pca, options, out.portable);
+  encode_exact(frames, pca, options, out);
+  if (options.portable) encode_portable(vertices, frames, pca, options, out.portable);
   out.encode_seconds = seconds_since(start);
   return out;
 }

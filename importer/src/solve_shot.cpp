@@ -332,6 +332,15 @@ FrameResiduals ShotSolver::measure(const Step2Job& job, const Vertices& mesh) co
 
 void ShotSolver::solve(int first_frame, int last_frame, ShotState& state,
                        const std::function<void(FrameSolve&)>& sink, int emit_from) {
+  solve(first_frame, last_frame, state, sink, emit_from, [this](int number) -> const CaptureFrame* {
+    const auto it = std::lower_bound(capture_.frames.begin(), capture_.frames.end(), number,
+                                     [](const CaptureFrame& f, int n) { return f.frame < n; });
+    return it != capture_.frames.end() && it->frame == number ? &*it : nullptr;
+  });
+}
+
+void ShotSolver::solve(int first_frame, int last_frame, ShotState& state,
+                       const std::function<void(FrameSolve&)>& sink, int emit_from, const FrameLookup& frames) {
   if (first_frame > last_frame) return;
   const size_t batch = options_.threads == 1 ? 1 : static_cast<size_t>(options_.threads) * 4;
   std::vector<Step2Job> jobs;
@@ -340,11 +349,10 @@ void ShotSolver::solve(int first_frame, int last_frame, ShotState& state,
     jobs.assign(count, Step2Job{});
     for (size_t i = 0; i < count; ++i) {
       const int number = static_cast<int>(first + static_cast<long long>(i));
-      const auto it = std::lower_bound(capture_.frames.begin(), capture_.frames.end(), number,
-                                       [](const CaptureFrame& f, int n) { return f.frame < n; });
+      const CaptureFrame* listed = frames(number);
       CaptureFrame untracked;
       untracked.frame = number;
-      solve_step1(it != capture_.frames.end() && it->frame == number ? *it : untracked, state, jobs[i]);
+      solve_step1(listed ? *listed : untracked, state, jobs[i]);
     }
 
     if (options_.threads == 1 || count == 1) {

@@ -18,10 +18,19 @@ Capture parse_capture(const std::string& json_text, const std::string& path_for_
 
 // The checks of parse_capture on an in-memory capture (JSON paths name where the field would be).
 void validate_capture(const Capture& capture, const std::string& path_for_errors);
+// Its parts, for a capture read frame by frame (capture_reader.h): the header (fps, frame_count,
+// cameras; `capture.frames` is not looked at), and the element `index` of "frames" given the one before
+// it (null for the first).
+void validate_capture_header(const Capture& capture, const std::string& path_for_errors);
+void validate_capture_frame(const Capture& capture, const CaptureFrame& frame, size_t index,
+                            const CaptureFrame* previous, const std::string& path_for_errors);
 
 // Checks the capture against the rig it will be solved on: every marker (2D and bundle) names a marker
 // of `desc`, every curve a contour that `desc` has. Throws InputError naming `file` and the JSON path.
 void validate_capture_against_rig(const Capture& capture, const RigDescription& desc, const std::string& file);
+// The same for one frame, the element `index` of "frames".
+void validate_capture_frame_against_rig(const CaptureFrame& frame, size_t index, const RigDescription& desc,
+                                        const std::string& file);
 
 // Writes the capture as JSON, atomically (validates first: an invalid capture throws InputError).
 void write_capture(const Capture& capture, const std::string& path);

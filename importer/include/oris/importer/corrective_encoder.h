@@ -12,11 +12,18 @@
 //     frame and vertex is <= portable_tolerance_mm, up to max_portable_rank.
 // Both are measured against the input at encode time; the numbers go to the clip's extras and the
 // solve report. Uses Eigen (the shot's Gram matrix and its eigen-decomposition).
+//
+// The frames are read a chunk at a time from a CorrectiveFrames source (corrective_frames.h), several
+// passes over the shot, so memory holds the basis, the per-frame coefficients and weights and the stream,
+// not the frames: a spilled long shot encodes in memory bounded by the rig (the basis takes at most
+// kMaxBasisFrames = 1,024 evenly spaced frames). The bytes are the same for either source.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "oris/importer/corrective_frames.h"
 
 namespace oris {
 
@@ -60,5 +67,8 @@ struct EncodedCorrectives {
 // tolerance (a bug, never expected).
 EncodedCorrectives encode_correctives(const std::vector<uint32_t>& vertices, int frame_count,
                                       const std::vector<float>& deltas, const CorrectiveEncodeOptions& options = {});
+// The same from frames read as needed (frames.floats_per_frame() must be 3 x vertices.size()).
+EncodedCorrectives encode_correctives(const std::vector<uint32_t>& vertices, const CorrectiveFrames& frames,
+                                      const CorrectiveEncodeOptions& options = {});
 
 }  // namespace oris

@@ -134,6 +134,14 @@ class ShotSolver {
   void solve(int first_frame, int last_frame, ShotState& state, const std::function<void(FrameSolve&)>& sink,
              int emit_from = std::numeric_limits<int>::min());
 
+  // Where the frames come from instead of the capture's `frames` (a capture read frame by frame,
+  // capture_reader.h): the entry for a frame number, or null for an untracked frame. Called with
+  // increasing numbers; what it returns is used before the next call. Frames taken this way are checked
+  // against the rig by the caller (validate_capture_frame_against_rig).
+  using FrameLookup = std::function<const CaptureFrame*(int frame)>;
+  void solve(int first_frame, int last_frame, ShotState& state, const std::function<void(FrameSolve&)>& sink,
+             int emit_from, const FrameLookup& frames);
+
   // The vertices the corrective moves (the free ones: corrective minus fixed), increasing: the rows of
   // FrameSolve::corrective.
   const std::vector<int>& corrective_vertices() const { return corrective_vertices_; }
