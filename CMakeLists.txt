@@ -22,6 +22,9 @@ endif()
 if(ORIS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 with the sanitizers at -O1 reports false -Wmaybe-uninitialized positives inside libstdc++
+  # (std::function in <regex>'s NFA); the release build (-O3, ORIS_WERROR in CI) still checks it.
+  add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

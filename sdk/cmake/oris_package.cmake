@@ -16,6 +16,12 @@ set_target_properties(oris_runtime PROPERTIES EXPORT_NAME runtime)
 set_target_properties(oris_runtime_gltf PROPERTIES EXPORT_NAME runtime_gltf)
 set_target_properties(oris_gltf PROPERTIES EXPORT_NAME gltf)
 
+# A sanitized build (ORIS_SANITIZE, the debug preset) installs archives compiled with the sanitizers:
+# whatever links them (samples/engine_minimal, the sdk.engine_minimal test) needs the same runtimes.
+if(ORIS_SANITIZE)
+  target_link_options(oris_runtime INTERFACE -fsanitize=address,undefined)
+endif()
+
 install(TARGETS oris_c oris_runtime oris_runtime_gltf oris_gltf EXPORT orisTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/sdk/include/ ${PROJECT_SOURCE_DIR}/runtime/loader/include/
