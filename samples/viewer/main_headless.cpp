@@ -2,6 +2,8 @@
 // `oris-viewer --screenshot` runs it with the same arguments. Renders the UI and the 3D view of one
 // frame into an offscreen framebuffer (oris::render::OffscreenContext) and writes it as a PNG.
 // Deterministic: fixed size, built-in font, no clock (the script runs to its end, then --frame).
+// `--script FILE` without --screenshot (and CLIP.glb optional, the script's `open PATH`): the script's
+// `screenshot` commands only.
 #include <imgui.h>
 
 #include "oris/render/offscreen_context.h"
@@ -13,7 +15,8 @@ int main(int argc, char** argv) {
   return run_main([&] {
     const std::optional<ViewerOptions> options = parse_viewer_options(argc, argv);
     if (!options) return 0;
-    if (options->screenshot.empty()) throw oris::cli::UsageError("oris-viewer-headless: --screenshot OUT.png is required");
+    if (options->screenshot.empty() && options->script.empty())
+      throw oris::cli::UsageError("oris-viewer-headless: --screenshot OUT.png (with CLIP.glb) or --script FILE is required");
     ViewerApp app(*options);
     if (!options->bake.empty()) app.bake();
     const int w = options->width, h = options->height;
@@ -35,6 +38,11 @@ int main(int argc, char** argv) {
         app.frame(w, h, 0);
         write_framebuffer_png(w, h, e.screenshot);
       }
+    }
+    if (options->screenshot.empty()) {  // --script alone: its screenshots are the pictures
+      app.shutdown_gl();
+      app.destroy_ui();
+      return 0;
     }
     if (options->frame) app.state().set_frame(double(*options->frame));
     app.state().set_playing(false);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 
 #include "arg_parser.h"
 #include "oris/importer/capture_io.h"
@@ -29,8 +30,10 @@ std::optional<ViewerOptions> parse_viewer_options(int argc, char** argv) {
   cli::ArgParser args("oris-viewer",
                       "Plays a performance clip on the runtime's GPU path with its animator overrides: timeline, "
                       "actor and creature, every target's curve and override, the solver QA view; --screenshot "
-                      "renders headless (OSMesa), --bake writes the clip with the overrides applied.");
-  args.positional("clip", "CLIP.glb, written by `oris solve`, `oris merge` or `oris retarget`");
+                      "renders headless (OSMesa), --bake writes the clip with the overrides applied. Without CLIP.glb "
+                      "the window opens empty with an \"Open clip\" row (or the script's `open PATH`).");
+  args.positional_list("clip", "CLIP.glb (optional: at most one), written by `oris solve`, `oris merge` or `oris retarget`; "
+                               "--screenshot, --bake, --overrides, --capture and --frame need it", 0);
   args.option("overrides", "O.json", "animator overrides (oris.overrides, spec/formats.md) to start from");
   args.option("capture", "CAPTURE.capture.json", "the capture the clip was solved from (the Solver QA view; needs --rig)");
   args.option("rig", "RIG.rig.json", "the actor's rig description (markers, for the Solver QA view)");
@@ -43,7 +46,9 @@ std::optional<ViewerOptions> parse_viewer_options(int argc, char** argv) {
                                 "save O.json, screenshot S.png, quit; samples/viewer/viewer_script.h)");
   if (!args.parse(argc, argv)) return std::nullopt;
   ViewerOptions o;
-  o.clip = args.get("clip");
+  const std::vector<std::string>& clips = args.list("clip");
+  if (clips.size() > 1) throw cli::UsageError("oris-viewer: one CLIP.glb at most, got '" + clips[1] + "' after it");
+  if (!clips.empty()) o.clip = clips[0];
   for (auto [flag, field] : {std::pair{"overrides", &o.overrides}, std::pair{"capture", &o.capture},
                              std::pair{"rig", &o.rig}, std::pair{"screenshot", &o.screenshot},
                              std::pair{"bake", &o.bake}, std::pair{"script", &o.script}})
@@ -57,6 +62,13 @@ std::optional<ViewerOptions> parse_viewer_options(int argc, char** argv) {
   o.height = int(h);
   if (o.capture.empty() != o.rig.empty())
     throw cli::UsageError("oris-viewer: --capture and --rig go together (the QA view needs the rig's markers)");
+  if (o.clip.empty())
+    for (auto [flag, given] : {std::pair{"--screenshot", !o.screenshot.empty()}, std::pair{"--bake", !o.bake.empty()},
+                               std::pair{"--overrides", !o.overrides.empty()}, std::pair{"--capture", !o.capture.empty()},
+                               std::pair{"--frame", o.frame.has_value()}})
+      if (given)
+        throw cli::UsageError(std::string("oris-viewer: ") + flag + " needs CLIP.glb (usage: oris-viewer CLIP.glb " + flag +
+                              " ...; without a clip the window opens empty: see --help)");
   if (o.frame && o.screenshot.empty() && o.script.empty() && !o.bake.empty())
     throw cli::UsageError("oris-viewer: --frame applies to the window or --screenshot, not to --bake");
   return o;
@@ -77,13 +89,24 @@ struct ViewerApp::Gl {
   bool imgui_renderer = false;
 };
 
-ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
-  std::shared_ptr<const runtime::Clip> clip;
+namespace {
+
+std::shared_ptr<const runtime::Clip> load_clip_file(const std::string& path) {
   try {
-    clip = loader::load_clip(options.clip);
+    return loader::load_clip(path);
   } catch (const gltf::GltfError& e) {
     throw InputError(e.file(), e.field(), e.expected());
   }
+}
+
+}  // namespace
+
+ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
+  open_path_.fill('\0');
+  if (!options.script.empty()) script_ = read_script(options.script);
+  if (options.clip.empty()) return;  // the empty viewer: parse_viewer_options refused what needs a clip
+  std::copy_n(options.clip.begin(), std::min(options.clip.size(), open_path_.size() - 1), open_path_.begin());
+  const std::shared_ptr<const runtime::Clip> clip = load_clip_file(options.clip);
   state_ = std::make_unique<ViewerState>(clip, options.clip);
   if (!options.overrides.empty()) {
     state_->load_overrides(options.overrides);
@@ -103,12 +126,36 @@ ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
     validate_capture_against_rig(qa_->capture, qa_->rig.description, options.capture);
     if (qa_->capture.cameras.empty()) throw InputError(options.capture, "cameras", "at least one helmet camera");
   }
-  if (!options.script.empty()) script_ = read_script(options.script);
+}
+
+bool ViewerApp::open_clip(const std::string& path) {
+  const size_t shown = std::min(path.size(), open_path_.size() - 1);  // the path field shows it, to correct
+  std::copy_n(path.begin(), shown, open_path_.begin());
+  open_path_[shown] = '\0';
+  std::shared_ptr<const runtime::Clip> clip;
+  try {
+    clip = load_clip_file(path);
+  } catch (const std::exception& e) {
+    const std::string what = e.what();  // InputError's names the file already
+    open_error_ = "cannot open the clip: " + (what.find(path) == std::string::npos ? path + ": " + what : what);
+    std::fprintf(stderr, "oris-viewer: %s\n", open_error_.c_str());
+    if (state_) state_->status() = open_error_;
+    return false;
+  }
+  open_error_.clear();
+  if (gl_) gl_->scene.reset();  // its GPU buffers are the old clip's
+  state_ = std::make_unique<ViewerState>(clip, path);  // fresh edits, playback and view: the overrides reset
+  if (gl_) {
+    gl_->curves = TargetCurves();
+    gl_->scene = std::make_unique<ViewerScene>(*state_);
+  }
+  return true;
 }
 
 ViewerApp::~ViewerApp() = default;
 
 void ViewerApp::bake() const {
+  if (!state_) throw cli::UsageError("oris-viewer: --bake needs CLIP.glb");
   write_clip_with_overrides(options_.clip, state_->overrides(),
                             options_.overrides.empty() ? std::string("(the viewer's edits)") : options_.overrides,
                             options_.bake);
@@ -129,7 +176,7 @@ void ViewerApp::init_gl() {
   gl_ = std::make_unique<Gl>();
   if (!ImGui_ImplOpenGL3_Init("#version 330")) throw std::runtime_error("oris-viewer: the ImGui OpenGL 3 renderer does not start");
   gl_->imgui_renderer = true;
-  gl_->scene = std::make_unique<ViewerScene>(*state_);
+  if (state_) gl_->scene = std::make_unique<ViewerScene>(*state_);
 #if ORIS_VIEWER_HAS_QA
   if (qa_) qa_->view = std::make_unique<CaptureQaView>();
 #endif
@@ -155,6 +202,16 @@ void ViewerApp::frame(int width, int height, double dt_s) {
   const UiLayout layout = ui_layout(width, height, qa_ != nullptr);
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
+  if (!state_) {  // the empty viewer: the "Open clip" row, empty panels and 3D view
+    glViewport(0, 0, width, height);
+    glClearColor(0.08f, 0.09f, 0.10f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const bool open = draw_empty_panels(open_path_.data(), open_path_.size(), open_error_, layout);
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (open) open_clip(open_path_.data());  // after the draw: the next frame shows the clip
+    return;
+  }
 
   // The mouse over the 3D view: left drag orbits, right drag pans, the wheel zooms.
   const GlRect& s = layout.scene;
@@ -214,6 +271,22 @@ ScriptEffect ViewerApp::step_script() {
   }
   if (next_command_ >= script_.size()) return {};
   const ScriptCommand& command = script_[next_command_++];
+  const std::string& word = command.words[0];
+  if (word == "open") {  // as the Open button: a file that does not open is shown, the viewer goes on
+    open_clip(command.words[1]);
+    return {};
+  }
+  if (!state_ && word != "wait" && word != "screenshot" && word != "quit")
+    throw InputError(options_.script, "line " + std::to_string(command.line),
+                     "a clip open (CLIP.glb or `open PATH`) before '" + word + "'");
+  if (!state_) {
+    ScriptEffect e;
+    if (word == "wait") e.wait_frames = int(std::strtod(command.words[1].c_str(), nullptr));  // read_script: whole
+    if (word == "screenshot") e.screenshot = command.words[1];
+    e.quit = word == "quit";
+    wait_ = e.wait_frames;
+    return e;
+  }
   ScriptEffect e = run_script_command(*state_, command, options_.script);
   wait_ = e.wait_frames;
   if (!e.qa_camera.empty()) {

@@ -4,6 +4,7 @@
 // whichever GL context is current. No GL library and no window system is linked here.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,20 +21,30 @@ struct ViewerOptions {
   int width = 1280, height = 720;  // window or screenshot size, pixels
 };
 
-// `oris-viewer CLIP.glb [--overrides O.json] [--capture C.capture.json --rig R.rig.json]
+// `oris-viewer [CLIP.glb] [--overrides O.json] [--capture C.capture.json --rig R.rig.json]
 // [--screenshot OUT.png --frame N] [--bake OUT.glb] [--width W --height H] [--script FILE]`.
-// nullopt when --help was asked for (printed on stdout). Throws cli::UsageError (exit 2).
+// nullopt when --help was asked for (printed on stdout). Throws cli::UsageError (exit 2), also for
+// --screenshot, --bake, --overrides, --capture or --frame without CLIP.glb (refused, not kept for later).
 std::optional<ViewerOptions> parse_viewer_options(int argc, char** argv);
 
 class ViewerApp {
  public:
   // Loads the clip, the overrides, the capture and rig, the script. Throws InputError naming the file
-  // (exit 1) or cli::UsageError (--frame outside the clip: exit 2).
+  // (exit 1) or cli::UsageError (--frame outside the clip: exit 2). Without options.clip: the empty
+  // viewer (no state until open_clip).
   explicit ViewerApp(const ViewerOptions& options);
   ~ViewerApp();
 
   const ViewerOptions& options() const { return options_; }
-  ViewerState& state() { return *state_; }
+  bool has_clip() const { return state_ != nullptr; }
+  ViewerState& state() { return *state_; }  // has_clip() only
+
+  // The "Open clip" button and the script's `open PATH`: loads `path` (oris::loader::load_clip) in place
+  // of the open clip, with fresh edits, playback and view (the overrides reset). A file that does not
+  // load leaves the viewer as it was, with the error naming the file in the UI (and on stderr):
+  // returns false.
+  bool open_clip(const std::string& path);
+  const std::string& open_error() const { return open_error_; }
 
   // --bake OUT.glb: the clip with the overrides written into it (clip_overrides_bake.h).
   void bake() const;
@@ -61,7 +72,9 @@ class ViewerApp {
   struct Gl;
   struct Qa;
   ViewerOptions options_;
-  std::unique_ptr<ViewerState> state_;
+  std::unique_ptr<ViewerState> state_;  // null: no clip open
+  std::array<char, 1024> open_path_{};  // the "Open clip" path field
+  std::string open_error_;              // the last open's error, for the UI
   std::vector<ScriptCommand> script_;
   size_t next_command_ = 0;
   int wait_ = 0;

@@ -24,6 +24,7 @@ const std::map<std::string, std::pair<int, int>>& commands() {
       {"corrective", {1, 1}},   {"corrective-amount", {1, 1}}, {"view", {1, 1}},     {"wireframe", {1, 1}},
       {"orbit", {2, 2}},        {"zoom", {1, 1}},           {"pan", {2, 2}},         {"save", {1, 1}},
       {"load", {1, 1}},         {"wait", {1, 1}},           {"screenshot", {1, 1}},  {"quit", {0, 0}},        {"qa-camera", {1, 1}},
+      {"open", {1, 1}},
   };
   return c;
 }

@@ -1,6 +1,7 @@
 // Scripted input for oris-viewer (`--script FILE`): one command a line, run one a frame in the real
 // window (or all before a --screenshot), each calling the ViewerState function its widget calls.
-// Blank lines and lines starting with # are skipped.
+// Blank lines and lines starting with # are skipped. With no clip open only open, wait, screenshot and
+// quit run.
 //
 //   scrub N | play | pause | loop on|off | speed X
 //   select TARGET | filter TEXT
@@ -11,6 +12,8 @@
 //   view actor|creature|both | wireframe on|off | orbit DYAW DPITCH | zoom FACTOR | pan DX DY
 //   qa-camera NAME (the Solver QA view's helmet camera)
 //   save O.json | load O.json
+//   open CLIP.glb (as the "Open clip" button: replaces the clip, the edits reset; a file that does not
+//     load is shown as an error and the script goes on; the program runs it, not run_script_command)
 //   wait N (frames) | screenshot OUT.png (the window, as shown) | quit
 #pragma once
 

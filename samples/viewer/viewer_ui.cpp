@@ -280,6 +280,28 @@ void TargetCurves::update(const ViewerState& state) {
   revision_ = state.revision();
 }
 
+bool draw_empty_panels(char* path, size_t path_size, const std::string& error, const UiLayout& layout) {
+  constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse;
+  const float top = float(layout.height - layout.timeline_height);
+  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(float(layout.targets_width), top), ImGuiCond_Always);
+  ImGui::Begin("Targets", nullptr, kFixed);
+  ImGui::TextDisabled("no clip open");
+  ImGui::End();
+  ImGui::SetNextWindowPos(ImVec2(0, top), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(float(layout.width), float(layout.timeline_height)), ImGuiCond_Always);
+  ImGui::Begin("Timeline", nullptr, kFixed);
+  ImGui::TextUnformatted("Open clip");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(float(std::max(100, layout.width - 180)));
+  const bool entered = ImGui::InputText("##clip path", path, path_size, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  const bool open = ImGui::Button("Open") || entered;
+  if (!error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "%s", error.c_str());
+  ImGui::End();
+  return open && path[0] != '\0';
+}
+
 void draw_panels(ViewerState& state, const TargetCurves& curves, const std::vector<float>& weights,
                  const UiLayout& layout, const std::string& qa_summary, const std::vector<std::string>& qa_cameras) {
   targets_panel(state, curves, weights, layout);

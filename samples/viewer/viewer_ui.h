@@ -42,4 +42,10 @@ class TargetCurves {
 void draw_panels(ViewerState& state, const TargetCurves& curves, const std::vector<float>& weights,
                  const UiLayout& layout, const std::string& qa_summary, const std::vector<std::string>& qa_cameras);
 
+// The empty viewer's panels (no clip open): an "Open clip" row in the timeline panel (the path field
+// `path`, a NUL-terminated buffer of path_size bytes, and an Open button), `error` (the last open's, or
+// empty) under it in red, an empty targets panel. True when Open was pressed (or Enter in the field)
+// with a path given.
+bool draw_empty_panels(char* path, size_t path_size, const std::string& error, const UiLayout& layout);
+
 }  // namespace oris::viewer

@@ -322,8 +322,18 @@ TEST(Viewer, SavedOverridesRoundTripThroughOverridesIo) {
 
 TEST(Viewer, BadUsageAndBadInput) {
   const fs::path dir = test::fresh_temp_dir("viewer_errors");
-  EXPECT_EQ(run(viewer_exe(), {}).exit_code, 2);
   EXPECT_EQ(run(viewer_exe(), {"--help"}).exit_code, 0);
+  // No clip: --screenshot and --bake need one (exit 2 naming the flag), so do --overrides and --frame.
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--screenshot", (dir / "none.png").string()},
+        std::vector<std::string>{"--bake", (dir / "none.glb").string()}, std::vector<std::string>{"--overrides", "o.json"},
+        std::vector<std::string>{"--frame", "3"}}) {
+    const test::OrisRun u = run(viewer_exe(), args);
+    EXPECT_EQ(u.exit_code, 2) << args[0];
+    EXPECT_NE(u.err.find(args[0] + " needs CLIP.glb"), std::string::npos) << u.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "none.png"));
+  EXPECT_FALSE(fs::exists(dir / "none.glb"));
   EXPECT_EQ(run(viewer_exe(), {procedural_clip_glb(), "--width", "12"}).exit_code, 2);
   EXPECT_EQ(run(viewer_exe(), {procedural_clip_glb(), "--capture", "c.json"}).exit_code, 2);
   const std::string out = (dir / "out.png").string();
@@ -351,6 +361,39 @@ TEST(Viewer, BadUsageAndBadInput) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find(script + ": line 2"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+std::string headless_exe() { return (fs::path(viewer_exe()).parent_path() / "oris-viewer-headless").string(); }
+
+// No clip on the command line: the script's `open PATH` (the "Open clip" button's path) loads it. A file
+// that does not load is an error in the UI and on stderr, not an exit; a later open of a good clip
+// shows what the clip on the command line shows, and opening again drops the edits.
+TEST(Viewer, OpenLoadsAClipAsTheCommandLineDoes) {
+  const fs::path dir = test::fresh_temp_dir("viewer_open");
+  const std::string clip = procedural_clip_glb(), missing = (dir / "missing.glb").string();
+  const std::string reference = (dir / "reference.png").string();
+  test::OrisRun r = run(viewer_exe(), {clip, "--screenshot", reference});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string empty = (dir / "empty.png").string(), failed = (dir / "failed.png").string(),
+                    opened = (dir / "opened.png").string(), reopened = (dir / "reopened.png").string();
+  const std::string script = write_text(dir / "open.script", "screenshot " + empty + "\nopen " + missing + "\nscreenshot " +
+                                                                 failed + "\nopen " + clip + "\nscreenshot " + opened +
+                                                                 "\nset-override jawOpen replace 0.9\nscrub 112\nopen " + clip +
+                                                                 "\nscreenshot " + reopened + "\n");
+  r = run(headless_exe(), {"--script", script});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;  // the failed open names the file
+  const render::RgbaImage ref = render::read_png(reference);
+  EXPECT_EQ(changed_fraction(render::read_png(opened), ref), 0.0);
+  EXPECT_EQ(changed_fraction(render::read_png(reopened), ref), 0.0);  // the edits and the frame reset
+  // The empty viewer shows no clip; the failed open adds its error line to it.
+  EXPECT_GT(changed_fraction(render::read_png(empty), ref), 0.02);
+  EXPECT_GT(changed_fraction(render::read_png(failed), render::read_png(empty)), 0.0);
+  // With no clip open, a command that needs one is bad input naming the script line.
+  const std::string needs = write_text(dir / "needs.script", "wait 1\nscrub 104\n");
+  r = run(headless_exe(), {"--script", needs});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(needs + ": line 2"), std::string::npos) << r.err;
 }
 
 // --capture/--rig: the Solver QA view (samples/viewer/capture_qa_view.h) beside the 3D view, with the
@@ -464,6 +507,31 @@ TEST(Viewer, WindowUnderXvfbRunsAScriptAndExitsCleanly) {
                                              "--width", "1024", "--height", "600"});
   ASSERT_EQ(h.exit_code, 0) << h.err;
   EXPECT_LT(changed_fraction(window, render::read_png(headless)), 0.02);
+}
+
+// The window with no clip: the script's `open` (the Open button's path) of a missing file leaves it
+// running with the error, a later open of the clip shows what --screenshot renders for it.
+TEST(Viewer, WindowWithoutAClipOpensOneFromTheScript) {
+  if (!xvfb_installed()) {
+    if (test::data_required()) FAIL() << "ORIS_REQUIRE_DATA=1 but Xvfb is not installed (scripts/install-deps.sh)";
+    GTEST_SKIP() << "Xvfb is not installed (scripts/install-deps.sh installs it): the window test is skipped";
+  }
+  const Xvfb x;
+  ASSERT_FALSE(x.display().empty()) << "Xvfb did not start";
+  const fs::path dir = test::fresh_temp_dir("viewer_window_open");
+  const std::string missing = (dir / "missing.glb").string(), shot = (dir / "window.png").string();
+  const std::string script = write_text(dir / "open.script", "wait 2\nopen " + missing + "\nwait 2\nopen " +
+                                                                 procedural_clip_glb() + "\nwait 2\nscreenshot " + shot +
+                                                                 "\nquit\n");
+  const test::OrisRun r = run(viewer_exe(), {"--script", script, "--width", "1024", "--height", "600"},
+                              "DISPLAY=" + x.display() + " LIBGL_ALWAYS_SOFTWARE=1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;
+  const std::string headless = (dir / "headless.png").string();
+  const test::OrisRun h =
+      run(viewer_exe(), {procedural_clip_glb(), "--screenshot", headless, "--width", "1024", "--height", "600"});
+  ASSERT_EQ(h.exit_code, 0) << h.err;
+  EXPECT_LT(changed_fraction(render::read_png(shot), render::read_png(headless)), 0.02);
 }
 
 }  // namespace
