@@ -13,7 +13,7 @@ target_link_libraries(oris_render_camera PUBLIC Eigen3::Eigen PRIVATE oris_impor
 # oris_render_gl: the renderer's GL-only part (GpuMorphPipeline, images, clip views), GL calls against
 # whichever GL library the program links (none here): oris_render runs it on OSMesa, samples/viewer on
 # a GLFW window's libGL as well.
-add_library(oris_render_gl STATIC render/gl_src/gpu_morph_pipeline.cpp render/src/image.cpp render/src/clip_views.cpp
+add_library(oris_render_gl STATIC render/gl_src/gpu_morph_pipeline.cpp render/gl_src/gl_program.cpp render/src/image.cpp render/src/clip_views.cpp
             render/src/png.cpp)
 target_include_directories(oris_render_gl PUBLIC render/include PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(oris_render_gl PUBLIC oris_render_camera oris_runtime PRIVATE oris_importer)

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "oris/render/camera.h"
+#include "oris/render/gl_program.h"
 
 namespace oris::viewer {
 
@@ -77,45 +78,8 @@ void check_gl(const char* step) {
   throw std::runtime_error(std::string("Solver QA view: OpenGL error ") + code + " during " + step);
 }
 
-GLuint compile_shader(GLenum kind, const char* source, const char* name) {
-  const GLuint shader = glCreateShader(kind);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {0};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    glDeleteShader(shader);
-    throw std::runtime_error(std::string("Solver QA view: the ") + name + " shader does not compile: " + log);
-  }
-  return shader;
-}
-
 GLuint link_program(const char* vertex, const char* fragment, const char* name) {
-  const GLuint vs = compile_shader(GL_VERTEX_SHADER, vertex, name);
-  GLuint fs = 0;
-  try {
-    fs = compile_shader(GL_FRAGMENT_SHADER, fragment, name);
-  } catch (...) {
-    glDeleteShader(vs);
-    throw;
-  }
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, vs);
-  glAttachShader(program, fs);
-  glLinkProgram(program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {0};
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    glDeleteProgram(program);
-    throw std::runtime_error(std::string("Solver QA view: the ") + name + " program does not link: " + log);
-  }
-  return program;
+  return render::link_gl_program(vertex, fragment, nullptr, "Solver QA view", name);
 }
 
 // Triangles of the overlays: x y (pixels) r g b a per vertex.

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "golden_overrides.h"
 #include "oris/render/clip_views.h"
 #include "oris/render/gpu_morph_renderer.h"
 #include "oris/render/png.h"
@@ -57,30 +58,6 @@ const std::vector<GoldenCase>& golden_cases() {
   return cases;
 }
 
-// Jaw held open from frame 114 (faded in over 3 frames), the left blink muted, a sneer added, the
-// corrective at half strength.
-Overrides golden_overrides() {
-  Overrides o;
-  o.corrective_amount = 0.5;
-  OverrideLayer layer;
-  layer.name = "golden";
-  WeightOverride jaw;
-  jaw.target = "jawOpen";
-  jaw.value = 1.0;
-  jaw.frames = std::array<int, 2>{114, 123};
-  jaw.fade = {3, 0};
-  WeightOverride blink;
-  blink.target = "eyeBlink_L";
-  blink.mode = OverrideMode::kMute;
-  WeightOverride sneer;
-  sneer.target = "noseSneer_L";
-  sneer.mode = OverrideMode::kAdd;
-  sneer.value = 0.8;
-  layer.overrides = {jaw, blink, sneer};
-  o.layers.push_back(layer);
-  return o;
-}
-
 render::RgbaImage render_case(const GoldenCase& c, render::OffscreenContext& gl) {
   const std::shared_ptr<const runtime::Clip> clip = test::procedural_runtime_clip();
   const int node = clip->find_node(c.node);
@@ -89,7 +66,7 @@ render::RgbaImage render_case(const GoldenCase& c, render::OffscreenContext& gl)
   frame.set_correctives_enabled(c.correctives);
   if (c.overrides) {
     std::string error;
-    EXPECT_TRUE(frame.set_overrides(golden_overrides(), &error)) << error;
+    EXPECT_TRUE(frame.set_overrides(test::golden_overrides("golden"), &error)) << error;
   }
   EXPECT_TRUE(frame.evaluate((c.frame - clip->time_origin_frame()) / clip->fps()));
   render::GpuMorphRenderer gpu(gl, clip->node(size_t(node)));

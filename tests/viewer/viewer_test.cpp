@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "golden_overrides.h"
 #include "oris/gltf/clip.h"
 #include "oris/importer/atomic_file.h"
 #include "oris/importer/overrides_io.h"
@@ -110,29 +111,10 @@ std::string procedural_clip_glb() {
   return path;
 }
 
-// Jaw held open over 114..123 faded in over 3 frames, the left blink muted, a sneer added, the
-// corrective at half strength: the golden render test's overrides, as the viewer's own layer.
+// The golden render test's overrides (tests/support/golden_overrides.h), as the viewer's own layer.
 std::string golden_overrides_file(const fs::path& dir) {
-  Overrides o;
-  o.corrective_amount = 0.5;
-  OverrideLayer layer;
-  layer.name = "viewer";
-  WeightOverride jaw;
-  jaw.target = "jawOpen";
-  jaw.value = 1.0;
-  jaw.frames = std::array<int, 2>{114, 123};
-  jaw.fade = {3, 0};
-  WeightOverride blink;
-  blink.target = "eyeBlink_L";
-  blink.mode = OverrideMode::kMute;
-  WeightOverride sneer;
-  sneer.target = "noseSneer_L";
-  sneer.mode = OverrideMode::kAdd;
-  sneer.value = 0.8;
-  layer.overrides = {jaw, blink, sneer};
-  o.layers.push_back(layer);
   const std::string p = (dir / "golden.overrides.json").string();
-  write_overrides(o, p);
+  write_overrides(test::golden_overrides("viewer"), p);
   return p;
 }
 

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "oris/render/camera.h"
+#include "oris/render/gl_program.h"
 #include "oris/render/offscreen_context.h"  // ShadedStyle
 #include "oris/render/render_error.h"
 #include "oris/runtime/gpu_morph_shaders.h"
@@ -32,44 +33,9 @@ void check_gl(const char* step) {
   throw RenderError(std::string("OpenGL error during GPU morph ") + step + ": " + code);
 }
 
-GLuint compile_shader(GLenum kind, const char* source, const char* name) {
-  const GLuint shader = glCreateShader(kind);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {0};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    glDeleteShader(shader);
-    throw RenderError(std::string("GPU morph: the ") + name + " shader does not compile: " + log);
-  }
-  return shader;
-}
-
 // A program of a vertex shader (and a fragment shader, or nullptr with one transform-feedback varying).
 GLuint link_program(const char* vertex, const char* fragment, const char* feedback_varying, const char* name) {
-  const GLuint program = glCreateProgram();
-  const GLuint vs = compile_shader(GL_VERTEX_SHADER, vertex, name);
-  glAttachShader(program, vs);
-  GLuint fs = 0;
-  if (fragment) {
-    fs = compile_shader(GL_FRAGMENT_SHADER, fragment, name);
-    glAttachShader(program, fs);
-  }
-  if (feedback_varying) glTransformFeedbackVaryings(program, 1, &feedback_varying, GL_INTERLEAVED_ATTRIBS);
-  glLinkProgram(program);
-  glDeleteShader(vs);
-  if (fs) glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {0};
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    glDeleteProgram(program);
-    throw RenderError(std::string("GPU morph: the ") + name + " program does not link: " + log);
-  }
-  return program;
+  return link_gl_program(vertex, fragment, feedback_varying, "GPU morph", name);
 }
 
 // A buffer of `bytes` (at least 16, so empty data still makes a valid texture) holding `data`.
