@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "golden_compare.h"
 #include "golden_overrides.h"
 #include "oris/gltf/clip.h"
 #include "oris/importer/atomic_file.h"
@@ -41,8 +42,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace oris;
 
-constexpr int kChannelTolerance = 5;  // of 255, as tests/unit/golden_render_test.cpp
-constexpr double kMatchingFraction = 0.999;
 constexpr int kWidth = 960, kHeight = 540;
 
 std::string viewer_exe() {
@@ -129,43 +128,7 @@ void expect_matches_golden(const std::string& name, const std::string& actual_pa
     std::printf("wrote %s\n", golden_path.c_str());
     return;
   }
-  ASSERT_TRUE(fs::exists(golden_path)) << golden_path << " is missing: run scripts/regenerate-goldens.sh";
-  const render::RgbaImage golden = render::read_png(golden_path.string());
-  ASSERT_EQ(golden.width, actual.width) << name;
-  ASSERT_EQ(golden.height, actual.height) << name;
-  size_t matching = 0;
-  int worst = 0;
-  render::RgbaImage diff(golden.width, golden.height);
-  for (size_t i = 0; i < golden.pixels.size(); i += 4) {
-    int d = 0;
-    for (size_t k = 0; k < 3; ++k) d = std::max(d, std::abs(int(golden.pixels[i + k]) - int(actual.pixels[i + k])));
-    matching += d <= kChannelTolerance;
-    worst = std::max(worst, d);
-    const uint8_t grey = uint8_t((golden.pixels[i] + golden.pixels[i + 1] + golden.pixels[i + 2]) / 6);
-    diff.pixels[i] = d > kChannelTolerance ? uint8_t(std::min(255, 128 + 8 * d)) : grey;
-    diff.pixels[i + 1] = diff.pixels[i + 2] = d > kChannelTolerance ? 0 : grey;
-  }
-  const double fraction = double(matching) / (double(golden.width) * golden.height);
-  if (fraction >= kMatchingFraction) return;
-  const fs::path failures = fs::current_path() / "golden_failures";
-  fs::create_directories(failures);
-  const fs::path a = failures / ("viewer_" + name + ".actual.png"), dp = failures / ("viewer_" + name + ".diff.png");
-  render::write_png(actual, a.string());
-  render::write_png(diff, dp.string());
-  ADD_FAILURE() << name << ": " << 100.0 * fraction << "% of pixels within " << kChannelTolerance << "/255 (at least "
-                << 100.0 * kMatchingFraction << "% needed; worst " << worst << "/255). Render: " << a << ", diff: " << dp;
-}
-
-// Fraction of pixels differing by more than the tolerance.
-double changed_fraction(const render::RgbaImage& a, const render::RgbaImage& b) {
-  size_t n = 0;
-  for (size_t i = 0; i < a.pixels.size(); i += 4)
-    for (size_t k = 0; k < 3; ++k)
-      if (std::abs(int(a.pixels[i + k]) - int(b.pixels[i + k])) > kChannelTolerance) {
-        ++n;
-        break;
-      }
-  return double(n) / (double(a.width) * a.height);
+  test::expect_matches_golden(actual, golden_path, name, "viewer_" + name);
 }
 
 std::string write_text(const fs::path& p, const std::string& text) {
@@ -193,7 +156,7 @@ TEST(Viewer, ScreenshotsMatchTheGoldens) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_matches_golden("both_118_overrides", edited);
   // The two show what they claim: the overrides and the second node change the picture.
-  EXPECT_GT(changed_fraction(render::read_png(plain), render::read_png(edited)), 0.02);
+  EXPECT_GT(test::changed_fraction(render::read_png(plain), render::read_png(edited)), 0.02);
 }
 
 TEST(Viewer, ScreenshotIsDeterministic) {
@@ -366,11 +329,11 @@ TEST(Viewer, OpenLoadsAClipAsTheCommandLineDoes) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;  // the failed open names the file
   const render::RgbaImage ref = render::read_png(reference);
-  EXPECT_EQ(changed_fraction(render::read_png(opened), ref), 0.0);
-  EXPECT_EQ(changed_fraction(render::read_png(reopened), ref), 0.0);  // the edits and the frame reset
+  EXPECT_EQ(test::changed_fraction(render::read_png(opened), ref), 0.0);
+  EXPECT_EQ(test::changed_fraction(render::read_png(reopened), ref), 0.0);  // the edits and the frame reset
   // The empty viewer shows no clip; the failed open adds its error line to it.
-  EXPECT_GT(changed_fraction(render::read_png(empty), ref), 0.02);
-  EXPECT_GT(changed_fraction(render::read_png(failed), render::read_png(empty)), 0.0);
+  EXPECT_GT(test::changed_fraction(render::read_png(empty), ref), 0.02);
+  EXPECT_GT(test::changed_fraction(render::read_png(failed), render::read_png(empty)), 0.0);
   // With no clip open, a command that needs one is bad input naming the script line.
   const std::string needs = write_text(dir / "needs.script", "wait 1\nscrub 104\n");
   r = run(headless_exe(), {"--script", needs});
@@ -488,7 +451,7 @@ TEST(Viewer, WindowUnderXvfbRunsAScriptAndExitsCleanly) {
   const test::OrisRun h = run(viewer_exe(), {procedural_clip_glb(), "--script", script2, "--screenshot", headless,
                                              "--width", "1024", "--height", "600"});
   ASSERT_EQ(h.exit_code, 0) << h.err;
-  EXPECT_LT(changed_fraction(window, render::read_png(headless)), 0.02);
+  EXPECT_LT(test::changed_fraction(window, render::read_png(headless)), 0.02);
 }
 
 // The window with no clip: the script's `open` (the Open button's path) of a missing file leaves it
@@ -513,7 +476,7 @@ TEST(Viewer, WindowWithoutAClipOpensOneFromTheScript) {
   const test::OrisRun h =
       run(viewer_exe(), {procedural_clip_glb(), "--screenshot", headless, "--width", "1024", "--height", "600"});
   ASSERT_EQ(h.exit_code, 0) << h.err;
-  EXPECT_LT(changed_fraction(render::read_png(shot), render::read_png(headless)), 0.02);
+  EXPECT_LT(test::changed_fraction(render::read_png(shot), render::read_png(headless)), 0.02);
 }
 
 }  // namespace
