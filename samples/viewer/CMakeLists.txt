@@ -46,7 +46,7 @@ else()
 endif()
 
 add_executable(oris-viewer main_window.cpp)
-target_link_libraries(oris-viewer PRIVATE oris_viewer_core PkgConfig::ORIS_GLFW ${ORIS_LIBGL})
+target_link_libraries(oris-viewer PRIVATE oris_viewer_core PkgConfig::ORIS_GLFW ${ORIS_LIBGL} ${CMAKE_DL_LIBS})
 
 add_executable(oris-viewer-headless main_headless.cpp)
 target_link_libraries(oris-viewer-headless PRIVATE oris_viewer_core oris_render)

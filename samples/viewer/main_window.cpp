@@ -6,6 +6,11 @@
 #include <backends/imgui_impl_glfw.h>
 #include <unistd.h>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <dlfcn.h>
+#include <link.h>
+#endif
+
 #include <cerrno>
 #include <cstring>
 #include <string>
@@ -24,6 +29,25 @@ std::string executable_dir() {
   const size_t slash = path.rfind('/');
   return slash == std::string::npos ? "." : path.substr(0, slash);
 }
+
+#if defined(__SANITIZE_ADDRESS__)
+// Sanitized builds only: keep the GL driver (Mesa's dri/*.so, which libGLX dlopens) loaded until exit.
+// glfwTerminate unloads it while memory it allocated is still referenced from its own globals; LeakSanitizer
+// runs after that, no longer sees those globals, and reports the memory (112 bytes in 2 blocks from
+// swrast_dri.so on Debian 12) as leaked, below frames it cannot name. RTLD_NODELETE on the loaded driver
+// keeps its globals mapped, so LeakSanitizer still checks everything the viewer itself allocates.
+void pin_gl_driver() {
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void*) {
+        if (info->dlpi_name && std::strstr(info->dlpi_name, "/dri/"))
+          ::dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);  // a reference never closed
+        return 0;
+      },
+      nullptr);
+}
+#else
+void pin_gl_driver() {}
+#endif
 
 void glfw_error(int code, const char* message) { std::fprintf(stderr, "oris-viewer: GLFW error %d: %s\n", code, message); }
 
@@ -58,6 +82,7 @@ int main(int argc, char** argv) {
       throw std::runtime_error("cannot create an OpenGL 3.3 window");
     }
     glfwMakeContextCurrent(window);
+    pin_gl_driver();
     glfwSwapInterval(1);
     try {
       app.create_ui();

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -107,45 +108,71 @@ TEST(CorrectiveLongShot, TheMeasuredP99IsTheExactOrderStatisticOfEveryError) {
   EXPECT_GT(e.p99_error_mm, 0.0) << "the residual grid leaves some error";
 }
 
-// Peak RSS (KiB) of a child process that spills `frames` synthetic frames and encodes them.
+constexpr const char* kMemoryTest = "CorrectiveLongShot.EncodeMemoryDoesNotGrowWithTheShot";
+constexpr const char* kChildVariable = "ORIS_ENCODE_MEMORY_CHILD";  // "FRAMES VERTICES" in the child
+constexpr const char* kChildDirVariable = "ORIS_ENCODE_MEMORY_DIR";  // where the child spills
+
+// The child's work: spill `frames` synthetic frames and encode them; its exit status (0: done).
+int spill_and_encode(const std::filesystem::path& dir, int frames, size_t vertices) {
+  try {
+    oris::CorrectiveSpillFile spill((dir / ("shot" + std::to_string(frames))).string(), vertices * 3);
+    std::vector<float> frame;
+    for (int f = 0; f < frames; ++f) {
+      synthetic_frame(f, vertices, frame);
+      spill.append(frame.data());
+    }
+    spill.flush();
+    oris::CorrectiveEncodeOptions options;
+    options.threads = 2;
+    options.max_rank = 16;  // fewer per-frame coefficients, so what grows with the shot is small
+    options.max_portable_rank = 16;
+    const oris::EncodedCorrectives e = oris::encode_correctives(vertex_list(vertices), spill, options);
+    return e.stream.empty() ? 2 : 0;
+  } catch (...) {
+    return 3;
+  }
+}
+
+// Peak RSS (KiB) of a child process that spills `frames` synthetic frames and encodes them: this test
+// binary run again on this test alone (kChildVariable set), so the child starts with a fresh heap. Under
+// AddressSanitizer the child's quarantine is off (ASAN_OPTIONS quarantine_size_mb=0): the quarantine
+// holds up to 256 MB of freed memory by default, which would measure the sanitizer, not the encoder.
 long encode_peak_rss_kib(const std::filesystem::path& dir, int frames, size_t vertices) {
   const pid_t pid = ::fork();
   if (pid == 0) {
-    int status = 0;
-    try {
-      oris::CorrectiveSpillFile spill((dir / ("shot" + std::to_string(frames))).string(), vertices * 3);
-      std::vector<float> frame;
-      for (int f = 0; f < frames; ++f) {
-        synthetic_frame(f, vertices, frame);
-        spill.append(frame.data());
-      }
-      spill.flush();
-      oris::CorrectiveEncodeOptions options;
-      options.threads = 2;
-      options.max_rank = 16;  // fewer per-frame coefficients, so what grows with the shot is small
-      options.max_portable_rank = 16;
-      const oris::EncodedCorrectives e = oris::encode_correctives(vertex_list(vertices), spill, options);
-      status = e.stream.empty() ? 2 : 0;
-    } catch (...) {
-      status = 3;
-    }
-    ::_exit(status);
+    const std::string work = std::to_string(frames) + " " + std::to_string(vertices);
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    const std::string asan_options = std::string(asan ? asan : "") + (asan && *asan ? ":" : "") + "quarantine_size_mb=0";
+    ::setenv(kChildVariable, work.c_str(), 1);
+    ::setenv(kChildDirVariable, dir.c_str(), 1);
+    ::setenv("ASAN_OPTIONS", asan_options.c_str(), 1);
+    const std::string filter = std::string("--gtest_filter=") + kMemoryTest;
+    char* args[] = {const_cast<char*>("oris_unit_tests"), const_cast<char*>(filter.c_str()), nullptr};
+    ::execv("/proc/self/exe", args);
+    ::_exit(4);
   }
   int status = 0;
   struct rusage usage {};
   if (pid < 0 || ::wait4(pid, &status, 0, &usage) != pid) return -1;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return -2;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return -2 - (WIFEXITED(status) ? WEXITSTATUS(status) : 100);
   return usage.ru_maxrss;  // KiB on Linux
 }
 
 TEST(CorrectiveLongShot, EncodeMemoryDoesNotGrowWithTheShot) {
+  if (const char* child = std::getenv(kChildVariable)) {  // the measured child (encode_peak_rss_kib)
+    const char* dir = std::getenv(kChildDirVariable);
+    int frames = 0;
+    size_t vertices = 0;
+    std::_Exit(dir && std::sscanf(child, "%d %zu", &frames, &vertices) == 2 ? spill_and_encode(dir, frames, vertices)
+                                                                            : 5);
+  }
   constexpr size_t kVertices = 1000;  // 12 KB of raw deltas a frame
   const auto dir = oris::test::fresh_temp_dir("corrective_spill_memory");
   const int short_frames = 1100, long_frames = 2200;
   const long short_kib = encode_peak_rss_kib(dir, short_frames, kVertices);
   const long long_kib = encode_peak_rss_kib(dir, long_frames, kVertices);
-  ASSERT_GT(short_kib, 0) << "the child failed";
-  ASSERT_GT(long_kib, 0) << "the child failed";
+  ASSERT_GT(short_kib, 0) << "the child failed (" << short_kib << ")";
+  ASSERT_GT(long_kib, 0) << "the child failed (" << long_kib << ")";
   // Holding the extra 1,100 frames would take 13 MB (raw float32), about 3x that as the encoder held
   // them before (the deltas, their centred copy and every per-vertex error), and a low rank's residual
   // as it was tried. What may grow: the per-frame coefficients, weights and the stream, about 1 KB a frame.
