@@ -145,7 +145,7 @@ size_t touched_bytes(const Clip& clip) {
   bytes += 12 * c + size_t(s.int16_columns()) * 6 * c + size_t(s.rank() - s.int16_columns()) * 3 * c + 4 * size_t(s.rank());
   bytes += s.residual_bytes() / size_t(s.frame_count()) + 4 * c;  // one frame's residual, the vertex list
   bytes += 12 * v;                                                  // positions out
-  bytes += 4 * l.moving_triangles.size() + 12 * v + 12 * l.normal_vertices.size() + 12 * v;  // normals
+  bytes += 4 * (l.moving_quads.size() + l.moving_triangles.size()) + 12 * v + 12 * l.normal_vertices.size() + 12 * v;  // normals
   return bytes;
 }
 
@@ -248,6 +248,13 @@ void set_case_counters(benchmark::State& state, const Case& c) {
   state.counters["vertices"] = double(n.vertex_count());
   state.counters["targets"] = double(n.target_count());
   state.counters["corrective_vertices"] = double(n.corrective_vertex_count());
+  state.counters["moving_triangles"] = double(n.layout().moving_triangle_count);
+  state.counters["moving_quads"] = double(n.layout().moving_quads.size() / 4);
+  state.counters["codes16"] = double(n.layout().run_codes.size());
+  state.counters["codes8"] = double(n.layout().run_codes8.size());
+  state.counters["codes32"] = double(n.layout().float_run_deltas.size());
+  state.counters["runs"] = double(n.layout().runs.size() + n.layout().runs8.size() + n.layout().float_runs.size());
+  state.counters["normal_vertices"] = double(n.layout().normal_vertices.size());
 }
 
 // `half`: evaluate at half frames (two corrective frames blended, one cached).

@@ -2,6 +2,7 @@
 #include "oris/runtime/clip.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -303,6 +304,35 @@ void emit_runs(std::vector<PendingRun>& pending, size_t tile_count, NodeLayout& 
   }
 }
 
+// NodeLayout::moving_quads and moving_triangles from the moving triangles (#D x 3, mesh order): a
+// triangle and the next one make a quad when the second runs along one of the first's edges backwards
+// (x -> y in the first, y -> x in the second: same winding); a triangle that pairs with neither
+// neighbour stays a triangle.
+void pair_moving_triangles(const std::vector<uint32_t>& tris, NodeLayout& layout) {
+  const size_t count = tris.size() / 3;
+  layout.moving_triangle_count = count;
+  for (size_t f = 0; f < count; ++f) {
+    const uint32_t* t1 = &tris[3 * f];
+    bool paired = false;
+    if (f + 1 < count) {
+      const uint32_t* t2 = &tris[3 * f + 3];
+      for (int i = 0; i < 3 && !paired; ++i) {
+        const uint32_t x = t1[i], y = t1[(i + 1) % 3], u1 = t1[(i + 2) % 3];
+        for (int j = 0; j < 3 && !paired; ++j) {
+          if (t2[j] != y || t2[(j + 1) % 3] != x) continue;
+          const uint32_t u2 = t2[(j + 2) % 3];
+          layout.moving_quads.insert(layout.moving_quads.end(), {y, u1, x, u2});  // (y, u1, x), (y, x, u2)
+          paired = true;
+        }
+      }
+    }
+    if (paired)
+      ++f;
+    else
+      layout.moving_triangles.insert(layout.moving_triangles.end(), t1, t1 + 3);
+  }
+}
+
 NodeLayout derive_layout(const NodeData& node) {
   NodeLayout layout;
   const MorphTargets& t = node.targets;
@@ -324,6 +354,7 @@ NodeLayout derive_layout(const NodeData& node) {
   // Neutral normals, and the split of the triangles into moving and static ones.
   std::vector<float> sums(vertex_count * 3, 0.0f), static_sums(vertex_count * 3, 0.0f);
   std::vector<char> normal_changes(vertex_count, 0);
+  std::vector<uint32_t> moving_triangles;  // #D x 3, mesh order
   const float* p = node.positions.data();
   for (size_t f = 0; f + 2 < node.triangles.size(); f += 3) {
     const uint32_t a = node.triangles[f], b = node.triangles[f + 1], c = node.triangles[f + 2];
@@ -334,8 +365,19 @@ NodeLayout derive_layout(const NodeData& node) {
       for (int i = 0; i < 3; ++i) (moves ? sums : static_sums)[3 * v + i] += n[i];
       if (moves) normal_changes[v] = 1;
     }
-    if (moves) layout.moving_triangles.insert(layout.moving_triangles.end(), {a, b, c});
+    if (moves) moving_triangles.insert(moving_triangles.end(), {a, b, c});
   }
+  pair_moving_triangles(moving_triangles, layout);
+  if (const char* e = std::getenv("ORIS_QUAD_STRIDE")) {  // EXPERIMENT
+    const size_t S = std::strtoul(e, nullptr, 10), Q = layout.moving_quads.size() / 4;
+    std::vector<uint32_t> r;
+    for (size_t o = 0; o < S; ++o)
+      for (size_t q = o; q < Q; q += S) r.insert(r.end(), &layout.moving_quads[4 * q], &layout.moving_quads[4 * q] + 4);
+    layout.moving_quads = r;
+  }
+  const uint32_t last = uint32_t(vertex_count - 1);
+  layout.moving_triangles_use_last_vertex =
+      std::find(moving_triangles.begin(), moving_triangles.end(), last) != moving_triangles.end();
   layout.neutral_normals.resize(vertex_count * 3);
   for (size_t v = 0; v < vertex_count; ++v) {
     float s[3];
@@ -345,19 +387,19 @@ NodeLayout derive_layout(const NodeData& node) {
     for (int i = 0; i < 3; ++i) layout.neutral_normals[3 * v + i] = length2 > 0 ? s[i] * inverse : (i == 2 ? 1.0f : 0.0f);
     if (normal_changes[v]) layout.normal_vertices.push_back(uint32_t(v));
   }
-  for (size_t v = 0; v < vertex_count;) {
-    if (normal_changes[v]) {
-      ++v;
-      continue;
-    }
+  for (size_t v = 0; v < vertex_count;) {  // runs of equal normal_changes
     size_t end = v + 1;
-    while (end < vertex_count && !normal_changes[end]) ++end;
-    layout.neutral_normal_runs.insert(layout.neutral_normal_runs.end(), {uint32_t(v), uint32_t(end - v)});
+    while (end < vertex_count && normal_changes[end] == normal_changes[v]) ++end;
+    std::vector<uint32_t>& runs = normal_changes[v] ? layout.normal_vertex_runs : layout.neutral_normal_runs;
+    runs.insert(runs.end(), {uint32_t(v), uint32_t(end - v)});
     v = end;
   }
-  for (uint32_t v : layout.normal_vertices)
-    layout.normal_static_sums.insert(layout.normal_static_sums.end(), &static_sums[3 * size_t(v)],
-                                     &static_sums[3 * size_t(v)] + 3);
+  for (uint32_t v : layout.normal_vertices) {
+    const float* sum = &static_sums[3 * size_t(v)];
+    if (sum[0] == 0 && sum[1] == 0 && sum[2] == 0) continue;
+    layout.normal_static_vertices.push_back(v);
+    layout.normal_static_sums.insert(layout.normal_static_sums.end(), sum, sum + 3);
+  }
   return layout;
 }
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 
+#include "float4.h"
 #include "simd_dispatch.h"
 
 namespace oris::runtime {
@@ -15,47 +16,70 @@ namespace {
 // normalization loop over them (it vectorizes: sqrt and divide in SIMD lanes).
 constexpr size_t kNormalBlock = 16;
 
-// The changing normals (NodeLayout::normal_vertices) of a node: each vertex's static sum, plus each
+// Where the changing normals' sums accumulate: four floats a vertex in the job's scratch (one 16-byte
+// load and store per corner), or the three floats of the output normal itself (no scratch). Both add the
+// same lanes in the same order, so they give the same bits.
+struct ScratchSums {
+  float* sums;  // #V x 4
+  ORIS_ALWAYS_INLINE void zero(uint32_t first, uint32_t count) const {
+    std::memset(at(first), 0, 4 * size_t(count) * sizeof(float));
+  }
+  ORIS_ALWAYS_INLINE float* at(uint32_t v) const { return sums + 4 * size_t(v); }
+  ORIS_ALWAYS_INLINE detail::Float4 load(uint32_t v) const { return detail::load4(at(v)); }
+  ORIS_ALWAYS_INLINE void store(uint32_t v, detail::Float4 s) const { detail::store4(at(v), s); }
+};
+template <class NormalOf>
+struct OutputSums {
+  NormalOf normal_of;
+  ORIS_ALWAYS_INLINE void zero(uint32_t first, uint32_t count) const {
+    for (uint32_t v = first; v < first + count; ++v) std::memset(normal_of(v), 0, 3 * sizeof(float));
+  }
+  ORIS_ALWAYS_INLINE float* at(uint32_t v) const { return normal_of(v); }
+  ORIS_ALWAYS_INLINE detail::Float4 load(uint32_t v) const { return detail::load3(at(v)); }
+  ORIS_ALWAYS_INLINE void store(uint32_t v, detail::Float4 s) const { detail::store3(at(v), s); }
+};
+
+// The changing normals (NodeLayout::normal_vertices) of a node: each vertex's static sum (zero for most), plus each
 // moving triangle's (p1 - p0) x (p2 - p0) added to its three corners (in mesh order, so the corners are
-// near each other in memory), then normalized in place ((0, 0, 1) where the sum is zero or not finite).
-// `position` maps a vertex to its first position float, `normal_of` to its first normal float.
-template <class Positions, class NormalOf>
-ORIS_ALWAYS_INLINE void changing_normals(const NodeLayout& layout, const Positions& position,
-                                         const NormalOf& normal_of) {
-  const float* static_sums = layout.normal_static_sums.data();
+// near each other in memory), then normalized into the output ((0, 0, 1) where the sum is zero or not
+// finite). `position` maps a vertex to its position in lanes 0..2, `sums` holds the sums (ScratchSums,
+// OutputSums), `normal_of` maps a vertex to its first output normal float.
+// The closures come by value: kept in registers, not reloaded from memory after each store.
+template <class Positions, class Sums, class NormalOf>
+ORIS_ALWAYS_INLINE void changing_normals(const NodeLayout& layout, const Positions position, const Sums sums,
+                                         const NormalOf normal_of) {
   const uint32_t* vertices = layout.normal_vertices.data();
   const size_t count = layout.normal_vertices.size();
-  for (size_t i = 0; i < count; ++i) {
-    float* n = normal_of(vertices[i]);
-    n[0] = static_sums[3 * i];
-    n[1] = static_sums[3 * i + 1];
-    n[2] = static_sums[3 * i + 2];
-  }
+  const std::vector<uint32_t>& runs = layout.normal_vertex_runs;  // (first, count) pairs
+  for (size_t r = 0; r + 1 < runs.size(); r += 2) sums.zero(runs[r], runs[r + 1]);
+  const float* static_sums = layout.normal_static_sums.data();
+  for (size_t i = 0; i < layout.normal_static_vertices.size(); ++i)  // 0 + s is s: as if they started at s
+    sums.store(layout.normal_static_vertices[i], detail::load3(static_sums + 3 * i));
 
+  const uint32_t* quad = layout.moving_quads.data();
+  const size_t quads = layout.moving_quads.size() / 4;
+  for (size_t q = 0; q < quads; ++q, quad += 4) {  // (a, b, c) and (a, c, d): a and c take both normals
+    const detail::Float4 pa = position(quad[0]), pb = position(quad[1]), pc = position(quad[2]),
+                         pd = position(quad[3]);
+    const detail::Float4 n1 = detail::triangle_normal(pa, pb, pc), n2 = detail::triangle_normal(pa, pc, pd);
+    const detail::Float4 both = n1 + n2;
+    sums.store(quad[0], sums.load(quad[0]) + both);
+    sums.store(quad[1], sums.load(quad[1]) + n1);
+    sums.store(quad[2], sums.load(quad[2]) + both);
+    sums.store(quad[3], sums.load(quad[3]) + n2);
+  }
   const uint32_t* tri = layout.moving_triangles.data();
   const size_t triangles = layout.moving_triangles.size() / 3;
   for (size_t f = 0; f < triangles; ++f, tri += 3) {
-    const float* p0 = position(tri[0]);
-    const float* p1 = position(tri[1]);
-    const float* p2 = position(tri[2]);
-    const float e1x = p1[0] - p0[0], e1y = p1[1] - p0[1], e1z = p1[2] - p0[2];
-    const float e2x = p2[0] - p0[0], e2y = p2[1] - p0[1], e2z = p2[2] - p0[2];
-    const float fx = e1y * e2z - e1z * e2y;
-    const float fy = e1z * e2x - e1x * e2z;
-    const float fz = e1x * e2y - e1y * e2x;
-    for (int corner = 0; corner < 3; ++corner) {
-      float* n = normal_of(tri[corner]);
-      n[0] += fx;
-      n[1] += fy;
-      n[2] += fz;
-    }
+    const detail::Float4 n = detail::triangle_normal(position(tri[0]), position(tri[1]), position(tri[2]));
+    for (int corner = 0; corner < 3; ++corner) sums.store(tri[corner], sums.load(tri[corner]) + n);
   }
 
   float x[kNormalBlock] = {}, y[kNormalBlock] = {}, z[kNormalBlock] = {};
   for (size_t i0 = 0; i0 < count; i0 += kNormalBlock) {
     const size_t block = count - i0 < kNormalBlock ? count - i0 : kNormalBlock;
     for (size_t b = 0; b < block; ++b) {
-      const float* n = normal_of(vertices[i0 + b]);
+      const float* n = sums.at(vertices[i0 + b]);
       x[b] = n[0];
       y[b] = n[1];
       z[b] = n[2];
@@ -80,41 +104,52 @@ ORIS_ALWAYS_INLINE void changing_normals(const NodeLayout& layout, const Positio
 
 // changing_normals compiled for AVX-512, for AVX2 + FMA and for the baseline target (simd_dispatch.h); packed and
 // strided buffers take the same build, so they give the same bits.
-template <class Positions, class NormalOf>
+template <class Positions, class Sums, class NormalOf>
 ORIS_TARGET_AVX2_FMA ORIS_NOINLINE void changing_normals_avx2(const NodeLayout& layout, const Positions& position,
-                                                              const NormalOf& normal_of) {
-  changing_normals(layout, position, normal_of);
+                                                              const Sums& sums, const NormalOf& normal_of) {
+  changing_normals(layout, position, sums, normal_of);
 }
 
-template <class Positions, class NormalOf>
+template <class Positions, class Sums, class NormalOf>
 ORIS_TARGET_AVX512 ORIS_NOINLINE void changing_normals_avx512(const NodeLayout& layout, const Positions& position,
-                                                              const NormalOf& normal_of) {
-  changing_normals(layout, position, normal_of);
+                                                              const Sums& sums, const NormalOf& normal_of) {
+  changing_normals(layout, position, sums, normal_of);
 }
 
-template <class Positions, class NormalOf>
-ORIS_NOINLINE void changing_normals_baseline(const NodeLayout& layout, const Positions& position,
+template <class Positions, class Sums, class NormalOf>
+ORIS_NOINLINE void changing_normals_baseline(const NodeLayout& layout, const Positions& position, const Sums& sums,
                                              const NormalOf& normal_of) {
-  changing_normals(layout, position, normal_of);
+  changing_normals(layout, position, sums, normal_of);
+}
+
+template <class Positions, class Sums, class NormalOf>
+void changing_normals_best(const NodeLayout& layout, const Positions& position, const Sums& sums,
+                           const NormalOf& normal_of) {
+  if (detail::cpu_has_avx512())
+    changing_normals_avx512(layout, position, sums, normal_of);
+  else if (detail::cpu_has_avx2_fma())
+    changing_normals_avx2(layout, position, sums, normal_of);
+  else
+    changing_normals_baseline(layout, position, sums, normal_of);
 }
 
 template <class Positions, class NormalOf>
-void changing_normals_best(const NodeLayout& layout, const Positions& position, const NormalOf& normal_of) {
-  if (detail::cpu_has_avx512())
-    changing_normals_avx512(layout, position, normal_of);
-  else if (detail::cpu_has_avx2_fma())
-    changing_normals_avx2(layout, position, normal_of);
+void changing_normals_with(const NodeLayout& layout, const Positions& position, float* scratch,
+                           const NormalOf& normal_of) {
+  if (scratch)
+    changing_normals_best(layout, position, ScratchSums{scratch}, normal_of);
   else
-    changing_normals_baseline(layout, position, normal_of);
+    changing_normals_best(layout, position, OutputSums<NormalOf>{normal_of}, normal_of);
 }
 
 template <class Positions>
-void changing_normals_into(const NodeLayout& layout, const Positions& position, const StridedSpan<float>& normals) {
+void changing_normals_into(const NodeLayout& layout, const Positions& position, float* scratch,
+                           const StridedSpan<float>& normals) {
   if (normals.is_packed(3)) {
     float* n = normals.data();
-    changing_normals_best(layout, position, [n](uint32_t v) { return n + 3 * size_t(v); });
+    changing_normals_with(layout, position, scratch, [n](uint32_t v) { return n + 3 * size_t(v); });
   } else {
-    changing_normals_best(layout, position, [&normals](uint32_t v) { return normals[v]; });
+    changing_normals_with(layout, position, scratch, [&normals](uint32_t v) { return normals[v]; });
   }
 }
 
@@ -126,7 +161,8 @@ bool EvaluateNormalsJob::Validate() const {
   return positions.size() == vertex_count && positions.valid_for(3) && normals.size() == vertex_count &&
          normals.valid_for(3) &&
          static_cast<const void*>(positions.data()) != static_cast<const void*>(normals.data()) &&
-         (scratch.empty() || (scratch.size() == node->layout().moving_triangles.size() && scratch.data()));
+         (scratch.empty() || (scratch.data() && (scratch.size() == 4 * vertex_count ||
+                                                 scratch.size() == 3 * node->layout().moving_triangle_count)));
 }
 
 bool EvaluateNormalsJob::Run() const {
@@ -142,11 +178,21 @@ bool EvaluateNormalsJob::Run() const {
       for (size_t v = first; v < first + count; ++v) std::memcpy(normals[v], neutral + 3 * v, 3 * sizeof(float));
   }
 
+  float* sums = scratch.size() == 4 * node->vertex_count() ? scratch.data() : nullptr;
   if (positions.is_packed(3)) {
+    // Four floats from each vertex's first (the fourth is the next vertex's x, unused), except the last
+    // vertex's three, which end the buffer.
     const float* p = positions.data();
-    changing_normals_into(layout, [p](uint32_t v) { return p + 3 * size_t(v); }, normals);
+    const uint32_t last = uint32_t(node->vertex_count() - 1);
+    if (layout.moving_triangles_use_last_vertex)
+      changing_normals_into(
+          layout,
+          [p, last](uint32_t v) { return v < last ? detail::load4(p + 3 * size_t(v)) : detail::load3(p + 3 * size_t(v)); },
+          sums, normals);
+    else
+      changing_normals_into(layout, [p](uint32_t v) { return detail::load4(p + 3 * size_t(v)); }, sums, normals);
   } else {
-    changing_normals_into(layout, [this](uint32_t v) { return positions[v]; }, normals);
+    changing_normals_into(layout, [this](uint32_t v) { return detail::load3(positions[v]); }, sums, normals);
   }
   return true;
 }

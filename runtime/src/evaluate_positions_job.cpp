@@ -73,6 +73,7 @@ ORIS_TARGET_AVX2_FMA ORIS_NOINLINE void add_tile_runs_avx2(const NodeLayout::Run
       continue;
     }
     const __m256 ws = _mm256_set1_ps(w * run.scale);
+#pragma GCC unroll 4
     for (uint32_t b = 0; b < n; b += NodeLayout::kRunBlockFloats)
       _mm256_storeu_ps(p + b, _mm256_fmadd_ps(ws, block_deltas(d + b), _mm256_loadu_ps(p + b)));
   }

@@ -20,7 +20,7 @@ Player::Player(std::shared_ptr<const Clip> clip, size_t node) : clip_(std::move(
   node_ = &clip_->node(node);
   overrides_.target_count = node_->target_count();
   weights_.assign(node_->target_count(), 0.0f);
-  scratch_.assign(3 * node_->vertex_count(), 0.0f);
+  scratch_.assign(4 * node_->vertex_count(), 0.0f);
   const NodeCorrectives& c = node_->correctives();
   if (c.present() && c.raw.empty())
     for (std::vector<float>& slot : cache_) slot.assign(3 * c.vertices.size(), 0.0f);
@@ -67,7 +67,7 @@ bool Player::evaluate(double time_s, StridedSpan<float> positions, StridedSpan<f
   evaluate.weights = Span<const float>(weights_.data(), weights_.size());
   evaluate.corrective_amount = float(overrides_.corrective_amount);
   evaluate.positions = positions;
-  evaluate.scratch = Span<float>(scratch_);
+  evaluate.scratch = Span<float>(scratch_.data(), 3 * vertex_count);
   if (correctives_enabled_ && node_->correctives().present() && overrides_.corrective_amount != 0) {
     const size_t floats = 3 * node_->corrective_vertex_count();
     const int k = int(std::floor(at_sample));
@@ -84,7 +84,8 @@ bool Player::evaluate(double time_s, StridedSpan<float> positions, StridedSpan<f
   }
   if (!evaluate.Run()) return false;
   if (normals.empty()) return true;
-  const EvaluateNormalsJob shade{node_, StridedSpan<const float>(positions), normals, Span<float>()};
+  // The positions are in the caller's buffer by now, so the scratch is free for the normals' sums.
+  const EvaluateNormalsJob shade{node_, StridedSpan<const float>(positions), normals, Span<float>(scratch_)};
   return shade.Run();
 }
 

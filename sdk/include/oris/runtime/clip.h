@@ -131,11 +131,20 @@ struct NodeLayout {
   // Normals that can change: the corners of the triangles with a corner some target or the
   // corrective moves (every other vertex keeps its neutral normal).
   std::vector<uint32_t> normal_vertices;     // #N increasing vertex indices
-  std::vector<float> normal_static_sums;     // #N x 3: the summed (2 x area) normals of the vertex's
-                                             // triangles that never move
+  std::vector<uint32_t> normal_vertex_runs;  // (first vertex, count) pairs: normal_vertices in runs
+  // The normal vertices with a triangle that never moves (on the border of what moves), increasing, and
+  // the summed (2 x area) normals of those triangles; every other normal vertex's static sum is zero.
+  std::vector<uint32_t> normal_static_vertices;  // #S
+  std::vector<float> normal_static_sums;         // #S x 3
   std::vector<uint32_t> neutral_normal_runs; // (first vertex, count) pairs: the vertices not in
                                              // normal_vertices, which keep their neutral normal
-  std::vector<uint32_t> moving_triangles;    // #D x 3 vertex indices, in mesh order
+  // The moving triangles, in mesh order: consecutive ones that share an edge (the two halves of a quad,
+  // mostly) as one quad (a, b, c, d) = triangles (a, b, c) and (a, c, d), each a rotation of the mesh's
+  // corners (same winding); the rest as triangles.
+  size_t moving_triangle_count = 0;          // #D
+  std::vector<uint32_t> moving_quads;        // #Q x 4 vertex indices
+  std::vector<uint32_t> moving_triangles;    // (#D - 2 #Q) x 3 vertex indices
+  bool moving_triangles_use_last_vertex = false;  // a corner of either is vertex #V - 1
 };
 
 class ClipNode {

@@ -2,7 +2,9 @@
 // (area-weighted face normals), normalized; (0, 0, 1) where that sum is zero. Only the vertices whose
 // normal can change (NodeLayout::normal_vertices) are recomputed: each starts from the precomputed sum
 // of its static triangles, the moving triangles (in mesh order) add their face normal to their three
-// corners in the output, then those vertices are normalized in place; the rest get the neutral normal.
+// corners, then those vertices are normalized into the output; the rest get the neutral normal. The sums
+// accumulate in the scratch when it has 4 x #V floats (16-byte lanes: the fast path), else in the output;
+// both give the same bits.
 // Float arithmetic; on x86 CPUs with AVX2 + FMA (or AVX-512) an AVX2 (AVX-512) build picked at run
 // time (the last bit can differ from CPUs without FMA, never between threads or calls of one process).
 // No allocation; safe to run concurrently on one clip.
@@ -17,8 +19,9 @@ struct EvaluateNormalsJob {
   const ClipNode* node = nullptr;
   StridedSpan<const float> positions;  // #V x 3, EvaluatePositionsJob's output
   StridedSpan<float> normals;          // #V x 3 out, unit length; must not overlap positions' elements
-  Span<float> scratch;                 // unused: empty, or NodeLayout::moving_triangles.size() floats
-                                       // (what earlier versions needed; still accepted)
+  Span<float> scratch;                 // empty, or #V x 4 floats (the sums; no alignment needed), or
+                                       // 3 x NodeLayout::moving_triangle_count floats (what earlier
+                                       // versions needed: accepted, unused)
 
   bool Validate() const;
   bool Run() const;  // false (normals untouched) when invalid

@@ -57,7 +57,8 @@ class Player {
   CompiledOverrides overrides_;
   bool correctives_enabled_ = true;
   std::vector<float> weights_;        // #T
-  std::vector<float> scratch_;        // #V x 3 (positions with a byte stride other than 12)
+  std::vector<float> scratch_;        // #V x 4: positions with a byte stride other than 12 (the first
+                                      // #V x 3), then the normals' sums (EvaluateNormalsJob)
   std::vector<float> cache_[2];       // #C x 3 decoded frames
   int cache_frame_[2] = {-1, -1};
   int cache_next_ = 0;                // the slot to reuse when neither is kept
