@@ -2,7 +2,6 @@
 #include "oris/runtime/clip.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -368,13 +367,6 @@ NodeLayout derive_layout(const NodeData& node) {
     if (moves) moving_triangles.insert(moving_triangles.end(), {a, b, c});
   }
   pair_moving_triangles(moving_triangles, layout);
-  if (const char* e = std::getenv("ORIS_QUAD_STRIDE")) {  // EXPERIMENT
-    const size_t S = std::strtoul(e, nullptr, 10), Q = layout.moving_quads.size() / 4;
-    std::vector<uint32_t> r;
-    for (size_t o = 0; o < S; ++o)
-      for (size_t q = o; q < Q; q += S) r.insert(r.end(), &layout.moving_quads[4 * q], &layout.moving_quads[4 * q] + 4);
-    layout.moving_quads = r;
-  }
   const uint32_t last = uint32_t(vertex_count - 1);
   layout.moving_triangles_use_last_vertex =
       std::find(moving_triangles.begin(), moving_triangles.end(), last) != moving_triangles.end();
