@@ -12,9 +12,17 @@ namespace oris::runtime {
 
 namespace {
 
-// Vertex normals processed this many at a time: loaded into small arrays first, then one branch-free
-// normalization loop over them (it vectorizes: sqrt and divide in SIMD lanes).
-constexpr size_t kNormalBlock = 16;
+// Where the normals go: packed (x y z per vertex, in order) or at any byte stride.
+struct PackedNormals {
+  float* normals;  // #V x 3
+  static constexpr bool kPacked = true;
+  ORIS_ALWAYS_INLINE float* operator()(uint32_t v) const { return normals + 3 * size_t(v); }
+};
+struct StridedNormals {
+  const StridedSpan<float>* normals;
+  static constexpr bool kPacked = false;
+  ORIS_ALWAYS_INLINE float* operator()(uint32_t v) const { return (*normals)[v]; }
+};
 
 // Where the changing normals' sums accumulate: four floats a vertex in the job's scratch (one 16-byte
 // load and store per corner), or the three floats of the output normal itself (no scratch). Both add the
@@ -48,8 +56,6 @@ struct OutputSums {
 template <class Positions, class Sums, class NormalOf>
 ORIS_ALWAYS_INLINE void changing_normals(const NodeLayout& layout, const Positions position, const Sums sums,
                                          const NormalOf normal_of) {
-  const uint32_t* vertices = layout.normal_vertices.data();
-  const size_t count = layout.normal_vertices.size();
   const std::vector<uint32_t>& runs = layout.normal_vertex_runs;  // (first, count) pairs
   for (size_t r = 0; r + 1 < runs.size(); r += 2) sums.zero(runs[r], runs[r + 1]);
   const float* static_sums = layout.normal_static_sums.data();
@@ -75,29 +81,27 @@ ORIS_ALWAYS_INLINE void changing_normals(const NodeLayout& layout, const Positio
     for (int corner = 0; corner < 3; ++corner) sums.store(tri[corner], sums.load(tri[corner]) + n);
   }
 
-  float x[kNormalBlock] = {}, y[kNormalBlock] = {}, z[kNormalBlock] = {};
-  for (size_t i0 = 0; i0 < count; i0 += kNormalBlock) {
-    const size_t block = count - i0 < kNormalBlock ? count - i0 : kNormalBlock;
-    for (size_t b = 0; b < block; ++b) {
-      const float* n = sums.at(vertices[i0 + b]);
-      x[b] = n[0];
-      y[b] = n[1];
-      z[b] = n[2];
-    }
-    for (size_t b = 0; b < kNormalBlock; ++b) {  // whole blocks: lanes past `block` are ignored below
-      const float length2 = x[b] * x[b] + y[b] * y[b] + z[b] * z[b];
-      const bool usable = (length2 > 0) & (length2 <= std::numeric_limits<float>::max());  // false: NaN, inf
-      const float inverse = 1.0f / std::sqrt(usable ? length2 : 1.0f);
-      const float nx = x[b] * inverse, ny = y[b] * inverse, nz = z[b] * inverse;  // computed, then selected
-      x[b] = usable ? nx : 0.0f;
-      y[b] = usable ? ny : 0.0f;
-      z[b] = usable ? nz : 1.0f;
-    }
-    for (size_t b = 0; b < block; ++b) {
-      float* n = normal_of(vertices[i0 + b]);
-      n[0] = x[b];
-      n[1] = y[b];
-      n[2] = z[b];
+  // Normalized four consecutive vertices at a time (a run's last few: zero sums in the missing lanes,
+  // not written): transposed to x, y and z lanes, and packed output written as three 16-byte stores.
+  const detail::Float4 none = detail::splat(0.0f);
+  for (size_t r = 0; r + 1 < runs.size(); r += 2) {
+    const uint32_t end = runs[r] + runs[r + 1];
+    for (uint32_t v = runs[r]; v < end; v += 4) {
+      const uint32_t k = end - v < 4 ? end - v : 4;
+      detail::Float4 x, y, z;
+      detail::transpose3(sums.load(v), k > 1 ? sums.load(v + 1) : none, k > 2 ? sums.load(v + 2) : none,
+                         k > 3 ? sums.load(v + 3) : none, x, y, z);
+      detail::normalize3(x, y, z);
+      if (NormalOf::kPacked && k == 4) {
+        detail::store_interleaved3(normal_of(v), x, y, z);
+        continue;
+      }
+      for (uint32_t i = 0; i < k; ++i) {
+        float* n = normal_of(v + i);
+        n[0] = x[i];
+        n[1] = y[i];
+        n[2] = z[i];
+      }
     }
   }
 }
@@ -145,12 +149,10 @@ void changing_normals_with(const NodeLayout& layout, const Positions& position, 
 template <class Positions>
 void changing_normals_into(const NodeLayout& layout, const Positions& position, float* scratch,
                            const StridedSpan<float>& normals) {
-  if (normals.is_packed(3)) {
-    float* n = normals.data();
-    changing_normals_with(layout, position, scratch, [n](uint32_t v) { return n + 3 * size_t(v); });
-  } else {
-    changing_normals_with(layout, position, scratch, [&normals](uint32_t v) { return normals[v]; });
-  }
+  if (normals.is_packed(3))
+    changing_normals_with(layout, position, scratch, PackedNormals{normals.data()});
+  else
+    changing_normals_with(layout, position, scratch, StridedNormals{&normals});
 }
 
 }  // namespace
