@@ -20,9 +20,10 @@ constexpr uint8_t kPackedCodes = 125;     // codes 0 .. 124 pack q in [-2, 2]^3
 constexpr int64_t kMaxEscapedQ = 1 << 24;  // |q| of an escaped entry is below this
 // A frame whose deltas could exceed this (metres) is rejected, so decoding never overflows float32.
 constexpr double kMaxDeltaBoundM = 1e30;
-// Output floats decoded at a time: 344 whole vertices (4 KiB) stay in L1 while every column and the chunk's
-// residual entries pass over them.
-constexpr size_t kDecodeChunkFloats = 1032;
+// Output floats decoded at a time: 2,752 whole vertices (32 KiB, in L1 or L2) while every column and the
+// chunk's residual entries pass over them. Each column is read in runs of this many codes, long enough
+// for the hardware prefetcher: 1,032 (4 KiB) took 1.2x as long on ICT's 48 columns (AMD Zen 4).
+constexpr size_t kDecodeChunkFloats = 8256;
 
 // ---------------------------------------------------------------------------------------------------
 // Little-endian reads.

@@ -158,14 +158,15 @@ TEST(CorrectiveStream, DecodesKnownAnswers) {
   }
 }
 
-// Random streams of exact dyadic values with rank not a multiple of 4 (int16 and int8 tails) and more than
-// one 1024-float decode chunk: decode equals the formula exactly.
+// Random streams of exact dyadic values with rank not a multiple of 4 (int16 and int8 tails), and one of
+// more than one decode chunk (8,256 floats): decode equals the formula exactly.
 TEST(CorrectiveStream, DecodesRankTailsAndChunkBoundariesExactly) {
   struct Shape {
     uint32_t vertices, rank, int16_columns;
   };
   std::mt19937 rng(7);
-  for (const Shape shape : {Shape{700, 7, 5}, Shape{343, 0, 0}, Shape{400, 13, 0}, Shape{350, 6, 6}, Shape{1, 3, 2}}) {
+  for (const Shape shape : {Shape{700, 7, 5}, Shape{343, 0, 0}, Shape{400, 13, 0}, Shape{350, 6, 6}, Shape{1, 3, 2},
+                            Shape{2900, 5, 2}}) {
     const uint32_t frames = 3;
     const size_t floats = 3 * size_t(shape.vertices);
     const uint32_t columns8 = shape.rank - shape.int16_columns;
