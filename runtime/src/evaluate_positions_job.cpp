@@ -78,6 +78,53 @@ ORIS_TARGET_AVX2_FMA ORIS_NOINLINE void add_tile_runs_avx2(const NodeLayout::Run
       _mm256_storeu_ps(p + b, _mm256_fmadd_ps(ws, block_deltas(d + b), _mm256_loadu_ps(p + b)));
   }
 }
+
+// 16 codes as 16 floats (one AVX-512 register). GCC 12's AVX-512 conversion intrinsics start from an
+// "undefined" register that -Wmaybe-uninitialized reports inside the header (a known false positive).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+ORIS_TARGET_AVX512 inline __m512 block16_deltas(const int16_t* d) {
+  return _mm512_cvtepi32_ps(_mm512_cvtepi16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(d))));
+}
+ORIS_TARGET_AVX512 inline __m512 block16_deltas(const int8_t* d) {
+  return _mm512_cvtepi32_ps(_mm512_cvtepi8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(d))));
+}
+ORIS_TARGET_AVX512 inline __m512 block16_deltas(const float* d) { return _mm512_loadu_ps(d); }
+#pragma GCC diagnostic pop
+ORIS_TARGET_AVX512 inline __m256 block8_deltas(const int16_t* d) {
+  return _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(d))));
+}
+ORIS_TARGET_AVX512 inline __m256 block8_deltas(const int8_t* d) {
+  return _mm256_cvtepi32_ps(_mm256_cvtepi8_epi32(_mm_loadu_si64(d)));
+}
+ORIS_TARGET_AVX512 inline __m256 block8_deltas(const float* d) { return _mm256_loadu_ps(d); }
+
+// The AVX-512 build: two 8-float blocks per fused multiply-add where a run has them, the same
+// per-element fma(ws, d, p) as the AVX2 build (same bits), half the instructions.
+template <class Code>
+ORIS_TARGET_AVX512 ORIS_NOINLINE void add_tile_runs_avx512(const NodeLayout::Run* runs, uint32_t begin, uint32_t end,
+                                                           const Code* codes, const float* negligible,
+                                                           const float* weights, float* acc) {
+  for (uint32_t r = begin; r < end; ++r) {
+    const NodeLayout::Run& run = runs[r];
+    const float w = weights[run.target];
+    if (std::fabs(w) < negligible[run.target]) continue;  // as in add_tile_runs_body
+    float* p = acc + run.first_float;
+    const Code* d = codes + run.code_offset;
+    const uint32_t n = run.float_count;
+    if (n % NodeLayout::kRunBlockFloats != 0) {  // an unpadded run of a node of fewer floats than a block
+      for (uint32_t i = 0; i < n; ++i) p[i] = std::fma(w * run.scale, float(d[i]), p[i]);
+      continue;
+    }
+    const float ws = w * run.scale;
+    const __m512 ws16 = _mm512_set1_ps(ws);
+    uint32_t b = 0;
+#pragma GCC unroll 2
+    for (; b + 16 <= n; b += 16)
+      _mm512_storeu_ps(p + b, _mm512_fmadd_ps(ws16, block16_deltas(d + b), _mm512_loadu_ps(p + b)));
+    if (b < n) _mm256_storeu_ps(p + b, _mm256_fmadd_ps(_mm256_set1_ps(ws), block8_deltas(d + b), _mm256_loadu_ps(p + b)));
+  }
+}
 #endif
 
 // The runs of one kind in one tile, in the build the CPU takes (simd_dispatch.h).
@@ -85,6 +132,7 @@ template <class Code>
 void add_tile_runs(const NodeLayout::Run* runs, uint32_t begin, uint32_t end, const Code* codes,
                    const float* negligible, const float* weights, float* acc) {
 #if ORIS_SIMD_DISPATCH
+  if (detail::cpu_has_avx512()) return add_tile_runs_avx512(runs, begin, end, codes, negligible, weights, acc);
   if (detail::cpu_has_avx2_fma()) return add_tile_runs_avx2(runs, begin, end, codes, negligible, weights, acc);
 #endif
   add_tile_runs_baseline(runs, begin, end, codes, negligible, weights, acc);
