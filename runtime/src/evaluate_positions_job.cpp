@@ -54,7 +54,7 @@ ORIS_TARGET_AVX2_FMA inline __m256 block_deltas(const int8_t* d) {
 }
 ORIS_TARGET_AVX2_FMA inline __m256 block_deltas(const float* d) { return _mm256_loadu_ps(d); }
 
-// The AVX2 + FMA build, also the one CPUs with AVX-512 run (8-lane blocks: the runs' padding unit).
+// The AVX2 + FMA build (8-lane blocks: the runs' padding unit).
 // Each block is one fused multiply-add, fma(ws, d, p), like the contraction of the scalar expression.
 template <class Code>
 ORIS_TARGET_AVX2_FMA ORIS_NOINLINE void add_tile_runs_avx2(const NodeLayout::Run* runs, uint32_t begin, uint32_t end,
