@@ -54,6 +54,22 @@ ORIS_TARGET_AVX2_FMA inline __m256 block_deltas(const int8_t* d) {
 }
 ORIS_TARGET_AVX2_FMA inline __m256 block_deltas(const float* d) { return _mm256_loadu_ps(d); }
 
+// A run's weight x scale into *ws, or false when the run is skipped (as in add_tile_runs_body).
+ORIS_ALWAYS_INLINE bool run_scale(const NodeLayout::Run& run, const float* negligible, const float* weights, float* ws) {
+  const float w = weights[run.target];
+  *ws = w * run.scale;
+  return !(std::fabs(w) < negligible[run.target]);
+}
+
+// An unpadded run (a node of fewer floats than a block), one fused multiply-add per float; false for a
+// padded run.
+template <class Code>
+ORIS_ALWAYS_INLINE bool add_unpadded_run(float* p, const Code* d, uint32_t n, float ws) {
+  if (n % NodeLayout::kRunBlockFloats == 0) return false;
+  for (uint32_t i = 0; i < n; ++i) p[i] = std::fma(ws, float(d[i]), p[i]);
+  return true;
+}
+
 // The AVX2 + FMA build (8-lane blocks: the runs' padding unit).
 // Each block is one fused multiply-add, fma(ws, d, p), like the contraction of the scalar expression.
 template <class Code>
@@ -62,17 +78,13 @@ ORIS_TARGET_AVX2_FMA ORIS_NOINLINE void add_tile_runs_avx2(const NodeLayout::Run
                                                          const float* weights, float* acc) {
   static_assert(NodeLayout::kRunBlockFloats == 8, "a block is one AVX2 register");
   for (uint32_t r = begin; r < end; ++r) {
-    const NodeLayout::Run& run = runs[r];
-    const float w = weights[run.target];
-    if (std::fabs(w) < negligible[run.target]) continue;  // as in add_tile_runs_body
-    float* p = acc + run.first_float;
-    const Code* d = codes + run.code_offset;
-    const uint32_t n = run.float_count;
-    if (n % NodeLayout::kRunBlockFloats != 0) {  // an unpadded run of a node of fewer floats than a block
-      for (uint32_t i = 0; i < n; ++i) p[i] = std::fma(w * run.scale, float(d[i]), p[i]);
-      continue;
-    }
-    const __m256 ws = _mm256_set1_ps(w * run.scale);
+    float scale = 0;
+    if (!run_scale(runs[r], negligible, weights, &scale)) continue;
+    float* p = acc + runs[r].first_float;
+    const Code* d = codes + runs[r].code_offset;
+    const uint32_t n = runs[r].float_count;
+    if (add_unpadded_run(p, d, n, scale)) continue;
+    const __m256 ws = _mm256_set1_ps(scale);
 #pragma GCC unroll 4
     for (uint32_t b = 0; b < n; b += NodeLayout::kRunBlockFloats)
       _mm256_storeu_ps(p + b, _mm256_fmadd_ps(ws, block_deltas(d + b), _mm256_loadu_ps(p + b)));
@@ -91,13 +103,6 @@ ORIS_TARGET_AVX512 inline __m512 block16_deltas(const int8_t* d) {
 }
 ORIS_TARGET_AVX512 inline __m512 block16_deltas(const float* d) { return _mm512_loadu_ps(d); }
 #pragma GCC diagnostic pop
-ORIS_TARGET_AVX512 inline __m256 block8_deltas(const int16_t* d) {
-  return _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(d))));
-}
-ORIS_TARGET_AVX512 inline __m256 block8_deltas(const int8_t* d) {
-  return _mm256_cvtepi32_ps(_mm256_cvtepi8_epi32(_mm_loadu_si64(d)));
-}
-ORIS_TARGET_AVX512 inline __m256 block8_deltas(const float* d) { return _mm256_loadu_ps(d); }
 
 // The AVX-512 build: two 8-float blocks per fused multiply-add where a run has them, the same
 // per-element fma(ws, d, p) as the AVX2 build (same bits), half the instructions.
@@ -106,23 +111,18 @@ ORIS_TARGET_AVX512 ORIS_NOINLINE void add_tile_runs_avx512(const NodeLayout::Run
                                                            const Code* codes, const float* negligible,
                                                            const float* weights, float* acc) {
   for (uint32_t r = begin; r < end; ++r) {
-    const NodeLayout::Run& run = runs[r];
-    const float w = weights[run.target];
-    if (std::fabs(w) < negligible[run.target]) continue;  // as in add_tile_runs_body
-    float* p = acc + run.first_float;
-    const Code* d = codes + run.code_offset;
-    const uint32_t n = run.float_count;
-    if (n % NodeLayout::kRunBlockFloats != 0) {  // an unpadded run of a node of fewer floats than a block
-      for (uint32_t i = 0; i < n; ++i) p[i] = std::fma(w * run.scale, float(d[i]), p[i]);
-      continue;
-    }
-    const float ws = w * run.scale;
-    const __m512 ws16 = _mm512_set1_ps(ws);
+    float scale = 0;
+    if (!run_scale(runs[r], negligible, weights, &scale)) continue;
+    float* p = acc + runs[r].first_float;
+    const Code* d = codes + runs[r].code_offset;
+    const uint32_t n = runs[r].float_count;
+    if (add_unpadded_run(p, d, n, scale)) continue;
+    const __m512 ws16 = _mm512_set1_ps(scale);
     uint32_t b = 0;
 #pragma GCC unroll 2
     for (; b + 16 <= n; b += 16)
       _mm512_storeu_ps(p + b, _mm512_fmadd_ps(ws16, block16_deltas(d + b), _mm512_loadu_ps(p + b)));
-    if (b < n) _mm256_storeu_ps(p + b, _mm256_fmadd_ps(_mm256_set1_ps(ws), block8_deltas(d + b), _mm256_loadu_ps(p + b)));
+    if (b < n) _mm256_storeu_ps(p + b, _mm256_fmadd_ps(_mm256_set1_ps(scale), block_deltas(d + b), _mm256_loadu_ps(p + b)));
   }
 }
 #endif
