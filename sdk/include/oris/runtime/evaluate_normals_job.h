@@ -1,7 +1,7 @@
 // Vertex normals of a node's deformed mesh: per vertex the sum of its triangles' (p1 - p0) x (p2 - p0)
 // (area-weighted face normals), normalized; (0, 0, 1) where that sum is zero. Only the vertices whose
 // normal can change (NodeLayout::normal_vertices) are recomputed: each starts from the precomputed sum
-// of its static triangles, the moving triangles (in mesh order) add their face normal to their three
+// of its static triangles, the moving triangles (paired into quads, in mesh order) add their face normal to their three
 // corners, then those vertices are normalized into the output; the rest get the neutral normal. The sums
 // accumulate in the scratch when it has 4 x #V floats (16-byte lanes: the fast path), else in the output;
 // both give the same bits.
@@ -19,8 +19,9 @@ struct EvaluateNormalsJob {
   const ClipNode* node = nullptr;
   StridedSpan<const float> positions;  // #V x 3, EvaluatePositionsJob's output
   StridedSpan<float> normals;          // #V x 3 out, unit length; must not overlap positions' elements
-  Span<float> scratch;                 // empty, or #V x 4 floats (the sums; no alignment needed), or
-                                       // 3 x NodeLayout::moving_triangle_count floats (what earlier
+  Span<float> scratch;                 // empty, or #V x 4 floats (the sums; no alignment needed; must
+                                       // not overlap positions or normals), or 3 x
+                                       // NodeLayout::moving_triangle_count floats (what earlier
                                        // versions needed: accepted, unused)
 
   bool Validate() const;
