@@ -248,7 +248,7 @@ void set_case_counters(benchmark::State& state, const Case& c) {
   state.counters["vertices"] = double(n.vertex_count());
   state.counters["targets"] = double(n.target_count());
   state.counters["corrective_vertices"] = double(n.corrective_vertex_count());
-  state.counters["moving_triangles"] = double(n.layout().moving_triangle_count);
+  state.counters["moving_triangles"] = double(n.layout().moving_triangle_count());
   state.counters["moving_quads"] = double(n.layout().moving_quads.size() / 4);
   state.counters["codes16"] = double(n.layout().run_codes.size());
   state.counters["codes8"] = double(n.layout().run_codes8.size());

@@ -309,7 +309,6 @@ void emit_runs(std::vector<PendingRun>& pending, size_t tile_count, NodeLayout& 
 // neighbour stays a triangle.
 void pair_moving_triangles(const std::vector<uint32_t>& tris, NodeLayout& layout) {
   const size_t count = tris.size() / 3;
-  layout.moving_triangle_count = count;
   for (size_t f = 0; f < count; ++f) {
     const uint32_t* t1 = &tris[3 * f];
     bool paired = false;

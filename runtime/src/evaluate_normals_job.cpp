@@ -164,7 +164,7 @@ bool EvaluateNormalsJob::Validate() const {
          normals.valid_for(3) &&
          static_cast<const void*>(positions.data()) != static_cast<const void*>(normals.data()) &&
          (scratch.empty() || (scratch.data() && (scratch.size() == 4 * vertex_count ||
-                                                 scratch.size() == 3 * node->layout().moving_triangle_count)));
+                                                 scratch.size() == 3 * node->layout().moving_triangle_count())));
 }
 
 bool EvaluateNormalsJob::Run() const {

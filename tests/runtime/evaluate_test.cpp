@@ -136,7 +136,7 @@ TEST(RuntimeEvaluate, NormalsOfAKnownMeshAreAreaWeighted) {
   data.nodes.push_back(node);
   const auto clip = make_clip(std::move(data));
   const ClipNode& n = clip->node(0);
-  EXPECT_EQ(n.layout().moving_triangle_count, 1u);  // only A moves
+  EXPECT_EQ(n.layout().moving_triangle_count(), 1u);  // only A moves
 
   for (float w : {0.0f, 1.0f}) {
     std::vector<float> positions(18), normals(18);
@@ -146,7 +146,7 @@ TEST(RuntimeEvaluate, NormalsOfAKnownMeshAreAreaWeighted) {
     p.weights = Span<const float>(weights);
     p.positions = StridedSpan<float>::packed(Span<float>(positions));
     ASSERT_TRUE(p.Run());
-    std::vector<float> faces(n.layout().moving_triangle_count * 3);
+    std::vector<float> faces(n.layout().moving_triangle_count() * 3);
     const EvaluateNormalsJob job{&n, StridedSpan<const float>::packed(Span<const float>(positions)),
                                  StridedSpan<float>::packed(Span<float>(normals)), Span<float>(faces)};
     ASSERT_TRUE(job.Run());
@@ -248,7 +248,7 @@ TEST(RuntimePlayer, EqualsTheJobsChained) {
       evaluate.corrective_amount = 0.5f;
       evaluate.positions = StridedSpan<float>::packed(Span<float>(p));
       ASSERT_TRUE(evaluate.Run());
-      std::vector<float> faces(node.layout().moving_triangle_count * 3);
+      std::vector<float> faces(node.layout().moving_triangle_count() * 3);
       ASSERT_TRUE((EvaluateNormalsJob{&node, StridedSpan<const float>::packed(Span<const float>(p)),
                                       StridedSpan<float>::packed(Span<float>(n)), Span<float>(faces)}.Run()));
       for (size_t k = 0; k < w.size(); ++k) EXPECT_EQ(player.weights()[k], w[k]);

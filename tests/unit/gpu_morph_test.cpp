@@ -97,7 +97,7 @@ void compare_node(const char* node_name, const Case& c, Worst* worst) {
   const size_t nv = clip->node(node).vertex_count();
   const double size = mesh_size(clip->node(node));
   std::vector<float> cpu_p(nv * 3), cpu_n(nv * 3), gpu_p, gpu_n, job_n(nv * 3),
-      scratch(clip->node(node).layout().moving_triangle_count * 3);
+      scratch(clip->node(node).layout().moving_triangle_count() * 3);
   double moved = 0.0;
   for (double sample : {0.0, 3.0, 7.5, 12.0, 13.25, 17.0, 23.0}) {
     const double t = sample / clip->fps();

@@ -141,9 +141,9 @@ struct NodeLayout {
   // The moving triangles, in mesh order: consecutive ones that share an edge (the two halves of a quad,
   // mostly) as one quad (a, b, c, d) = triangles (a, b, c) and (a, c, d), each a rotation of the mesh's
   // corners (same winding); the rest as triangles.
-  size_t moving_triangle_count = 0;          // #D
   std::vector<uint32_t> moving_quads;        // #Q x 4 vertex indices
   std::vector<uint32_t> moving_triangles;    // (#D - 2 #Q) x 3 vertex indices
+  size_t moving_triangle_count() const { return moving_quads.size() / 2 + moving_triangles.size() / 3; }  // #D
   bool moving_triangles_use_last_vertex = false;  // a corner of either is vertex #V - 1
 };
 

@@ -21,7 +21,7 @@ struct EvaluateNormalsJob {
   StridedSpan<float> normals;          // #V x 3 out, unit length; must not overlap positions' elements
   Span<float> scratch;                 // empty, or #V x 4 floats (the sums; no alignment needed; must
                                        // not overlap positions or normals), or 3 x
-                                       // NodeLayout::moving_triangle_count floats (what earlier
+                                       // NodeLayout::moving_triangle_count() floats (what earlier
                                        // versions needed: accepted, unused)
 
   bool Validate() const;
