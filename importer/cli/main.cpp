@@ -48,6 +48,7 @@ void print_usage(FILE* out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  oris::cli::install_interrupt_handlers();  // a signal removes every temporary output file
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 ||
       std::strcmp(argv[1], "help") == 0) {
     print_usage(argc < 2 ? stderr : stdout);
@@ -74,7 +75,7 @@ int main(int argc, char** argv) {
       return 2;
     } catch (const oris::cli::Interrupted& e) {
       std::fprintf(stderr, "%s\n", e.what());
-      return 130;  // 128 + SIGINT, what shells report for an interrupted command
+      return e.exit_code();  // 128 + the signal, what shells report: 130 for SIGINT, 143 for SIGTERM
     } catch (const oris::InputError& e) {
       std::fprintf(stderr, "error: %s\n", e.what());
       return 1;

@@ -1,5 +1,5 @@
-// `oris solve` interrupted or out of disk (issue 9, spec/cli.md): SIGINT or SIGTERM in the middle of a
-// solve exits 130, says which frame was the last one solved and leaves no output and no temporary file;
+// `oris solve` interrupted or out of disk (spec/cli.md): SIGINT (or SIGTERM) in the middle of a
+// solve exits 130 (143), says which frame was the last one solved and leaves no output and no temporary file;
 // a disk that fills (a file-size limit, RLIMIT_FSIZE) is a clear error (exit 1) naming the file, and
 // also leaves nothing behind; a capture claiming 10^9 frames is refused before anything is allocated.
 #include <gtest/gtest.h>
@@ -97,7 +97,7 @@ std::vector<std::string> solve_args(const fs::path& out) {
           (out / "weights.csv").string(), "--report", (out / "report.json").string(), "--threads", "1"};
 }
 
-void expect_interrupt_leaves_nothing(int signal_number, const char* signal_name) {
+void expect_interrupt_leaves_nothing(int signal_number, const char* signal_name, int exit_code) {
   const fs::path out = oris::test::fresh_temp_dir(std::string("cli_interrupt_out_") + signal_name);
   Child child = spawn_oris(solve_args(out));
   ASSERT_GT(child.pid, 0);
@@ -107,7 +107,7 @@ void expect_interrupt_leaves_nothing(int signal_number, const char* signal_name)
   ASSERT_TRUE(started) << "the solve ended before 10%: " << err;
   ::kill(child.pid, signal_number);
   read_all(child.err_fd, err);
-  EXPECT_EQ(wait_exit_code(child.pid), 130) << err;
+  EXPECT_EQ(wait_exit_code(child.pid), exit_code) << err;
   EXPECT_NE(err.find(std::string("oris solve: interrupted by ") + signal_name), std::string::npos) << err;
   EXPECT_NE(err.find("the last frame solved was "), std::string::npos) << err;
   EXPECT_NE(err.find("nothing was written"), std::string::npos) << err;
@@ -116,11 +116,33 @@ void expect_interrupt_leaves_nothing(int signal_number, const char* signal_name)
 }
 
 TEST(CliInterrupt, SigintMidSolveExits130AndLeavesNoOutput) {
-  expect_interrupt_leaves_nothing(SIGINT, "SIGINT");
+  expect_interrupt_leaves_nothing(SIGINT, "SIGINT", 130);
 }
 
-TEST(CliInterrupt, SigtermMidSolveExits130AndLeavesNoOutput) {
-  expect_interrupt_leaves_nothing(SIGTERM, "SIGTERM");
+// 128 + 15, what shells expect of a command SIGTERM ended.
+TEST(CliInterrupt, SigtermMidSolveExits143AndLeavesNoOutput) {
+  expect_interrupt_leaves_nothing(SIGTERM, "SIGTERM", 143);
+}
+
+// A second Ctrl-C does not wait for the solve to reach its next frame, and does not skip the cleanup
+// either: the handler removes every temporary file itself (the spill of the correctives, the PC2 being
+// written) and exits 130. Before, the first signal restored the default action and the second killed
+// the process with its temporary files left behind.
+TEST(CliInterrupt, SecondSigintCleansUpAndExits130) {
+  const fs::path out = oris::test::fresh_temp_dir("cli_interrupt_twice");
+  Child child = spawn_oris(solve_args(out));
+  ASSERT_GT(child.pid, 0);
+  std::string err;
+  ASSERT_TRUE(read_until(child.err_fd, "(10%)", err)) << "the solve ended before 10%: " << err;
+  ASSERT_FALSE(files_in(out).empty()) << "no temporary file yet, so the test would prove nothing";
+  ::kill(child.pid, SIGINT);
+  ::usleep(200);
+  ::kill(child.pid, SIGINT);
+  read_all(child.err_fd, err);
+  EXPECT_EQ(wait_exit_code(child.pid), 130) << err;
+  EXPECT_NE(err.find("interrupted by SIGINT"), std::string::npos) << err;
+  EXPECT_NE(err.find("nothing was written"), std::string::npos) << err;
+  EXPECT_TRUE(files_in(out).empty()) << "left behind: " << ::testing::PrintToString(files_in(out));
 }
 
 TEST(CliInterrupt, FullDiskIsAClearErrorAndLeavesNoOutput) {
