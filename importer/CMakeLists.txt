@@ -32,10 +32,16 @@ target_link_libraries(oris_render PUBLIC oris_runtime)  # gpu_morph_renderer.h: 
 # oris: the command line (spec/cli.md).
 add_library(oris_cli_args STATIC cli/arg_parser.cpp)
 target_include_directories(oris_cli_args PUBLIC cli)
+# oris_cli_files: what a command reads and writes, checked before work and committed together
+# (cli/command_files.h); shared by `oris` and `oris-viewer`.
+add_library(oris_cli_files STATIC cli/command_files.cpp)
+target_include_directories(oris_cli_files PUBLIC cli)
+target_link_libraries(oris_cli_files PUBLIC oris_cli_args oris_importer)
 file(GLOB ORIS_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
-list(REMOVE_ITEM ORIS_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/arg_parser.cpp)
+list(REMOVE_ITEM ORIS_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/arg_parser.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/cli/command_files.cpp)
 add_executable(oris ${ORIS_CLI_SOURCES})
-target_link_libraries(oris PRIVATE oris_cli_args oris_importer oris_render oris_gltf oris_runtime_gltf nlohmann_json::nlohmann_json)
+target_link_libraries(oris PRIVATE oris_cli_args oris_cli_files oris_importer oris_render oris_gltf oris_runtime_gltf nlohmann_json::nlohmann_json)
 target_compile_definitions(oris PRIVATE ORIS_VERSION="${PROJECT_VERSION}")
 
 # oris_synth: synthetic captures with ground truth, rendered through virtual helmet cameras.

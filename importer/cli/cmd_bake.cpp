@@ -12,13 +12,16 @@
 //   --portable         every glTF morph target with its animated weight (the rig's shapes and the
 //                      portable corrective targets): what a viewer that knows no oris extension shows.
 //                      Not a runtime path: summed here in double, rounded to float32 once per vertex.
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "arg_parser.h"
+#include "command_files.h"
 #include "commands.h"
+#include "overrides_warning.h"
 #include "oris/gltf/clip.h"
 #include "oris/importer/input_error.h"
 #include "oris/importer/overrides_io.h"
@@ -41,6 +44,15 @@ gltf::Clip read_clip_node(const std::string& path, const std::string& node) {
   } catch (const gltf::GltfError& e) {
     throw InputError(e.file(), e.field() == "nodes" ? "--node " + node : e.field(), e.expected() + creature_note(node));
   }
+}
+
+// A baked frame whose positions are not finite float32 (weights of absurd size in the clip, or overrides
+// stacked past it): bad input naming what made it, never a PC2 error naming the output.
+void require_finite_sample(const std::vector<float>& sample, const std::string& blame, int frame) {
+  for (const float v : sample)
+    if (!std::isfinite(v))
+      throw InputError(blame, "frame " + std::to_string(frame),
+                       "weights that give a mesh of finite float32 positions (this frame's do not)");
 }
 
 // positions (#V x 3, double) += weight x delta (#V x 3 floats).
@@ -71,6 +83,7 @@ void bake_portable(const std::string& path, const std::string& node, const std::
     for (size_t k = 0; k < portable_count; ++k)
       add_weighted(positions, portable->weights[f * portable_count + k], portable->target_deltas[k]);
     for (size_t i = 0; i < positions.size(); ++i) sample[i] = static_cast<float>(positions[i]);
+    require_finite_sample(sample, path, clip.start_frame + static_cast<int>(f));
     pc2.add_sample(sample.data());
   }
   pc2.commit();
@@ -114,8 +127,14 @@ int run_bake(int argc, char** argv) {
     throw UsageError("oris bake: --portable and --overrides exclude each other (--portable is what a plain glTF "
                      "viewer shows; overrides are applied by the runtime's playback)");
   const std::string path = args.get("clip"), node = args.get("node"), out_path = args.get("pc2");
+  CommandFiles files("oris bake");
+  files.input("CLIP.glb", path);
+  if (args.has("overrides")) files.input("--overrides", args.get("overrides"));
+  files.output("--pc2", out_path);
+  files.check();
   if (portable) {
     bake_portable(path, node, out_path, args.has("quiet"));
+    files.commit();
     return 0;
   }
 
@@ -131,6 +150,7 @@ int run_bake(int argc, char** argv) {
   if (args.has("overrides")) {
     const std::string overrides_path = args.get("overrides");
     const Overrides overrides = read_overrides(overrides_path);
+    warn_overrides_outside_clip(overrides, clip->start_frame(), clip->last_frame(), overrides_path, path);
     std::string error;
     if (!player.set_overrides(overrides, &error))  // runtime::compile_overrides for this node
       throw InputError(overrides_path, "", "overrides that apply to " + path + " (" + error + ")");
@@ -144,9 +164,11 @@ int run_bake(int argc, char** argv) {
     const double time_s = (clip->start_frame() + i - clip->time_origin_frame()) / clip->fps();
     if (!player.evaluate(time_s, runtime::StridedSpan<float>::packed(runtime::Span<float>(sample))))
       throw InputError(path, "frame " + std::to_string(clip->start_frame() + i), "a frame the runtime can evaluate");
+    require_finite_sample(sample, args.has("overrides") ? args.get("overrides") : path, clip->start_frame() + i);
     pc2.add_sample(sample.data());
   }
   pc2.commit();
+  files.commit();
 
   if (!args.has("quiet")) {
     const runtime::NodeCorrectives& c = runtime_node.correctives();

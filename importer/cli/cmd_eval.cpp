@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arg_parser.h"
+#include "command_files.h"
 #include "commands.h"
 #include "error_plot.h"
 #include "oris/importer/atomic_file.h"
@@ -31,9 +32,17 @@ int run_eval(int argc, char** argv) {
   args.option("out", "METRICS.json", "write the metrics as JSON");
   args.option("plot", "ERR.png", "plot the error per frame by region");
   if (!args.parse(argc, argv)) return 0;
+  CommandFiles files("oris eval");
+  for (const char* flag : {"rig", "truth", "solved"}) files.input(std::string("--") + flag, args.get(flag));
+  for (const char* flag : {"out", "plot"})
+    if (args.has(flag)) files.output(std::string("--") + flag, args.get(flag));
+  files.check();
 
   const RigDescription desc = read_rig_description(args.get("rig"));
   if (desc.regions.empty()) throw InputError(args.get("rig"), "regions", "expected at least one region to measure");
+  for (const auto& [name, vertices] : desc.regions)  // an empty region would report 0 mm, not "unmeasured"
+    if (vertices.empty())
+      throw InputError(args.get("rig"), "regions." + name, "expected at least one vertex to measure the region over");
   const PointCache truth = read_point_cache(args.get("truth"));
   const PointCache solved = read_point_cache(args.get("solved"));
   const VertexErrorReport report =
@@ -70,6 +79,7 @@ int run_eval(int argc, char** argv) {
     write_file_atomically(args.get("out"), j.dump(1) + "\n");
   }
   if (args.has("plot")) write_error_plot(report, args.get("plot"));
+  files.commit();
   return 0;
 }
 

@@ -18,6 +18,7 @@
 #include "arg_parser.h"
 #include "clip_corrective_encoding.h"
 #include "clip_file.h"
+#include "command_files.h"
 #include "commands.h"
 #include "oris/gltf/clip.h"
 #include "oris/importer/atomic_file.h"
@@ -108,6 +109,12 @@ int run_merge(int argc, char** argv) {
   if (threads < 1 || threads > 256) throw UsageError("oris merge: --threads must be in 1..256");
   codec.encode.threads = static_cast<int>(threads);
 
+  const std::string out = args.get("out");
+  CommandFiles files("oris merge");
+  for (const std::string& file : args.list("CHUNK.glb")) files.input("CHUNK.glb", file);
+  files.output_creating_folder("--out", out);
+  files.check();
+
   std::vector<Chunk> chunks;
   for (const std::string& file : args.list("CHUNK.glb")) {
     chunks.push_back({file, read_clip_file(file)});
@@ -172,7 +179,7 @@ int run_merge(int argc, char** argv) {
     try {
       encode_clip_correctives(merged, codec);
     } catch (const std::invalid_argument& e) {  // sizes and values were checked when reading: not expected
-      throw InputError(args.get("out"), "ORIS_corrective_deltas",
+      throw InputError(out, "ORIS_corrective_deltas",
                        std::string("correctives that encode (") + e.what() + ")");
     }
     if (!provenance.contains("options") || !provenance["options"].is_object())
@@ -184,10 +191,8 @@ int run_merge(int argc, char** argv) {
   provenance["merged_from"] = std::move(merged_from);
   merged.provenance_json = provenance.dump();
 
-  const std::string out = args.get("out");
-  std::error_code ec;
-  if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path(), ec);
   write_clip_file(merged, out);
+  files.commit();
   std::string correctives;
   if (merged.correctives)
     correctives = ", correctives " + merged.correctives->codec +

@@ -20,7 +20,9 @@
 #include <vector>
 
 #include "arg_parser.h"
+#include "command_files.h"
 #include "commands.h"
+#include "overrides_warning.h"
 #include "oris/gltf/gltf_mesh.h"
 #include "oris/importer/capture_io.h"
 #include "oris/importer/input_error.h"
@@ -137,6 +139,13 @@ int run_render(int argc, char** argv) {
   if (unit_text.empty() || *end != '\0' || !(unit_m > 0) || !std::isfinite(unit_m))
     throw UsageError("oris render: --camera-unit-m expects a positive number, got '" + unit_text + "'");
 
+  CommandFiles files("oris render");
+  files.input("CLIP.glb", path);
+  if (args.has("overrides")) files.input("--overrides", args.get("overrides"));
+  if (from_file) files.input("--camera", camera_name.substr(0, colon));
+  files.output("--out", out);
+  files.check();
+
   const std::shared_ptr<const runtime::Clip> clip = load_clip_for_render(path);
   if (frame < clip->start_frame() || frame > clip->last_frame())
     throw UsageError("oris render: --frame " + std::to_string(frame) + " is outside the clip's frames " +
@@ -154,6 +163,7 @@ int run_render(int argc, char** argv) {
   if (args.has("overrides")) {
     const std::string overrides_path = args.get("overrides");
     const Overrides overrides = read_overrides(overrides_path);
+    warn_overrides_outside_clip(overrides, clip->start_frame(), clip->last_frame(), overrides_path, path);
     std::string error;
     if (!morph_frame.set_overrides(overrides, &error))
       throw InputError(overrides_path, "", "overrides that apply to " + path + " (" + error + ")");
@@ -177,6 +187,7 @@ int run_render(int argc, char** argv) {
   const render::RgbaImage image = gpu.draw(camera, style);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   render::write_png(image, out);
+  files.commit();
 
   if (!args.has("quiet"))
     std::printf("%s: %dx%d, node %s, frame %ld, camera %s, %zu of %zu targets active, %s, GPU morph + draw %.1f ms\n",

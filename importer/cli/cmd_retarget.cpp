@@ -18,6 +18,7 @@
 #include "arg_parser.h"
 #include "clip_corrective_encoding.h"
 #include "clip_file.h"
+#include "command_files.h"
 #include "commands.h"
 #include "oris/importer/clip_retarget.h"
 #include "oris/importer/input_error.h"
@@ -110,9 +111,13 @@ int run_retarget(int argc, char** argv) {
   if (!(lip_threshold > 0.0)) throw UsageError("oris retarget: --lip-threshold must be > 0");
   if (!lip_sync && args.has("lip-end-points"))
     throw UsageError("oris retarget: --lip-end-points and --no-lip-sync exclude each other");
-  std::error_code ec;
-  if (fs::exists(out, ec) && (fs::equivalent(out, clip_path, ec) || fs::equivalent(out, creature_path, ec)))
-    throw UsageError("oris retarget: --out must not overwrite the inputs");
+  CommandFiles files("oris retarget");
+  files.input("--clip", clip_path);
+  files.input("--creature", creature_path);
+  for (const char* flag : {"rig", "lip-end-points"})
+    if (args.has(flag)) files.input(std::string("--") + flag, args.get(flag));
+  files.output_creating_folder("--out", out);
+  files.check();
 
   gltf::Clip clip = read_clip_file(clip_path);
   if (clip.node_name == "creature")
@@ -177,8 +182,8 @@ int run_retarget(int argc, char** argv) {
                               {"corrective_codec", corrective_options_json(codec)}};
   clip.provenance_json = provenance.dump();
   clip.more_nodes.push_back(std::move(node));
-  if (fs::path(out).has_parent_path()) fs::create_directories(fs::path(out).parent_path(), ec);
   write_clip_file(clip, out);
+  files.commit();
 
   if (!quiet) {
     const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

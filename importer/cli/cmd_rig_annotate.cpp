@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "arg_parser.h"
+#include "command_files.h"
 #include "commands.h"
 #include "oris/importer/ict_annotation.h"
 #include "oris/importer/input_error.h"
@@ -27,6 +28,10 @@ int run_rig_annotate(int argc, char** argv) {
   if (preset != "ict" && preset != "procedural")
     throw UsageError("oris rig annotate: --preset expects ict or procedural, got '" + preset + "'");
 
+  CommandFiles files("oris rig annotate");
+  files.input("RIG.glb", rig_path);
+  files.output("--out", out);
+  files.check();
   const BlendshapeRig rig = load_rig_gltf(rig_path, args.get("mesh-name"));
   RigDescription desc;
   try {
@@ -42,6 +47,7 @@ int run_rig_annotate(int argc, char** argv) {
   desc.unit_m = rig.unit_m;
   validate_rig_description(desc, rig, out);
   write_rig_description(desc, out);
+  files.commit();
 
   size_t candidates = 0;
   for (const auto& [name, contour] : desc.contours) candidates += contour.candidates.size();

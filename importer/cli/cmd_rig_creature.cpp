@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "arg_parser.h"
+#include "command_files.h"
 #include "commands.h"
 #include "oris/importer/creature_sculpt.h"
 #include "oris/importer/deformation_transfer.h"
@@ -53,8 +54,13 @@ int run_rig_creature(int argc, char** argv) {
       args.get("rig-description").empty() ? rig_description_beside(rig_path) : args.get("rig-description");
   const std::string out_desc =
       args.get("out-rig-description").empty() ? rig_description_beside(out) : args.get("out-rig-description");
-  if (fs::absolute(out_desc) == fs::absolute(desc_path) || fs::absolute(out) == fs::absolute(rig_path))
-    throw UsageError("oris rig creature: the outputs must not overwrite the actor's files");
+  CommandFiles files("oris rig creature");
+  files.input("RIG.glb", rig_path);
+  files.input(args.get("rig-description").empty() ? "the actor's rig description" : "--rig-description", desc_path);
+  files.output("--out", out);
+  files.output(args.get("out-rig-description").empty() ? "the creature's rig description" : "--out-rig-description",
+               out_desc);
+  files.check();
 
   const RigDescription actor_desc = read_rig_description(desc_path);
   const std::string mesh_name = args.get("mesh-name").empty() ? actor_desc.mesh_name : args.get("mesh-name");
@@ -91,6 +97,7 @@ int run_rig_creature(int argc, char** argv) {
 
   save_rig_glb(creature, out, creature_desc.mesh_name);
   write_rig_description(creature_desc, out_desc);
+  files.commit();
 
   const double mm = 1000.0 * actor.unit_m;
   double largest_actor = 0.0, largest_creature = 0.0;  // rig units

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "arg_parser.h"
+#include "command_files.h"
 #include "commands.h"
 #include "oris/importer/atomic_file.h"
 #include "oris/importer/input_error.h"
@@ -95,6 +96,9 @@ int run_rig_from_obj(int argc, char** argv) {
   if (!(unit_m > 0)) throw UsageError("oris rig from-obj: --unit-m must be positive, got " + args.get("unit-m"));
   const fs::path neutral = resolve_in(dir, args.get("neutral"));
   if (!fs::is_regular_file(neutral, ec)) throw InputError(neutral.string(), "", "the neutral OBJ (it does not exist)");
+  const fs::path out = args.get("out");
+  CommandFiles files("oris rig from-obj");
+  files.input("--neutral", neutral.string());
 
   std::vector<std::string> shape_files;
   if (args.has("shapes") && !args.get("shapes").empty()) {
@@ -113,14 +117,17 @@ int run_rig_from_obj(int argc, char** argv) {
     std::sort(shape_files.begin(), shape_files.end());
   }
 
+  for (const std::string& file : shape_files) files.input("the shape OBJ", file);
+  files.output_creating_folder("--out", out.string());
+  files.check();
+
   BlendshapeRig rig;
   {
     Progress progress("reading OBJs", static_cast<long>(shape_files.size() + 1), args.has("quiet"));
     rig = load_obj_rig(neutral.string(), shape_files, unit_m, [&](size_t, size_t) { progress.advance(); });
   }
-  const fs::path out = args.get("out");
-  if (out.has_parent_path()) fs::create_directories(out.parent_path(), ec);
   save_rig_glb(rig, out.string(), args.get("mesh-name"));
+  files.commit();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("%s: %d vertices, %ld triangles, %d shapes, %ju bytes, %.2f s\n", out.string().c_str(),
               rig.vertex_count(), static_cast<long>(rig.triangles.rows()), rig.shape_count(),

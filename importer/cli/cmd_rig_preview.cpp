@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 
 #include "arg_parser.h"
+#include "command_files.h"
 #include "commands.h"
 #include "oris/importer/rig_description_io.h"
 #include "oris/render/camera.h"
@@ -241,7 +242,13 @@ int run_rig_preview(int argc, char** argv) {
   const auto [width, height] = parse_size(args.get("size"));
 
   const std::string rig_path = args.get("RIG.rig.json");
+  CommandFiles files("oris rig preview");
+  files.input("RIG.rig.json", rig_path);
+  files.output("--out", out);
+  files.check();
   const LoadedRig loaded = load_rig(rig_path);
+  files.input("the rig's mesh", loaded.mesh_path);
+  files.check();
   const RigDescription& desc = loaded.description;
   const Vertices v = loaded.rig.evaluate(parse_weights(args.get("weights"), loaded.rig));
 
@@ -319,6 +326,7 @@ int run_rig_preview(int argc, char** argv) {
     }
   }
   render::write_png(image, out);
+  files.commit();
   std::printf("%s: %dx%d, view %s, %zu of %zu markers visible, %zu contours (%zu candidates), %zu corneas, "
               "%zu of %zu fixed vertices visible\n",
               out.c_str(), width, height, view.c_str(), markers_visible, desc.markers.size(), desc.contours.size(),

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "arg_parser.h"
+#include "command_files.h"
 #include "commands.h"
 #include "oris/importer/procedural_face.h"
 #include "oris/importer/rig_io.h"
@@ -17,8 +18,12 @@ int run_rig_procedural(int argc, char** argv) {
   if (!args.parse(argc, argv)) return 0;
 
   const std::string out = args.get("out");
+  CommandFiles files("oris rig procedural");
+  files.output("--out", out);
+  files.check();
   const BlendshapeRig rig = make_procedural_face();
   save_rig_glb(rig, out, args.get("mesh-name"));
+  files.commit();
   std::printf("%s: %d vertices, %d triangles, %d shapes, unit_m %g\n", out.c_str(), rig.vertex_count(),
               static_cast<int>(rig.triangles.rows()), rig.shape_count(), rig.unit_m);
   return 0;

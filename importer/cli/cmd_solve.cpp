@@ -5,6 +5,8 @@
 // of a shot (solve_shot.h), written as the performance clip with its correctives compressed
 // (clip_corrective_encoding.h), and optionally every frame's uncompressed mesh, the weights and a report.
 #include <chrono>
+#include <optional>
+#include <utility>
 #include <cstdio>
 #include <regex>
 #include <stdexcept>
@@ -18,6 +20,7 @@
 #include "interrupt.h"
 #include "clip_corrective_encoding.h"
 #include "clip_file.h"
+#include "command_files.h"
 #include "commands.h"
 #include "oris/gltf/clip.h"
 #include "oris/corrective_stream.h"
@@ -84,6 +87,16 @@ void require_shot_fits_in_memory(const std::string& capture_path, bool chunked, 
   throw InputError(chunked ? "options" : capture_path, chunked ? "--frames" : "frame_count", text);
 }
 
+// --frames A-B: inclusive capture frame numbers with A <= B, else bad usage.
+std::pair<long, long> parse_frame_range(const std::string& text) {
+  std::smatch m;
+  if (!std::regex_match(text, m, std::regex("(-?[0-9]{1,9})-(-?[0-9]{1,9})")))
+    throw UsageError("oris solve: --frames expects A-B (inclusive frame numbers), got \"" + text + "\"");
+  const long a = std::stol(m[1].str()), b = std::stol(m[2].str());
+  if (a > b) throw UsageError("oris solve: --frames A-B needs A <= B, got " + text);
+  return {a, b};
+}
+
 }  // namespace
 
 int run_solve(int argc, char** argv) {
@@ -142,6 +155,15 @@ int run_solve(int argc, char** argv) {
   InterruptWatch interrupt_watch;  // Ctrl-C or SIGTERM: stop between frames, write nothing, exit 130
   const std::string rig_path = args.get("rig"), capture_path = args.get("capture"), out_path = args.get("out");
   const bool quiet = args.has("quiet");
+  CommandFiles files("oris solve");
+  files.input("--rig", rig_path);
+  files.input("--capture", capture_path);
+  files.output("--out", out_path);
+  for (const char* flag : {"pc2", "weights-csv", "report"})
+    if (args.has(flag)) files.output(std::string("--") + flag, args.get(flag));
+  files.check();
+  std::optional<std::pair<long, long>> frame_range;
+  if (args.has("frames")) frame_range = parse_frame_range(args.get("frames"));
   SolveOptions options;
   options.contours = !args.has("no-contours");
   options.fixed_contours = args.has("fixed-contours");
@@ -191,6 +213,8 @@ int run_solve(int argc, char** argv) {
   codec.encode.threads = options.threads;
 
   const LoadedRig loaded = load_rig(rig_path);
+  files.input("the rig's mesh", loaded.mesh_path);
+  files.check();
   const BlendshapeRig& rig = loaded.rig;
   const RigDescription& desc = loaded.description;
   if (args.has("holdout-markers")) options.holdout_markers = holdout_names(args.get("holdout-markers"), desc);
@@ -209,16 +233,11 @@ int run_solve(int argc, char** argv) {
   }
 
   int first = capture.first_frame, last = capture.first_frame + capture.frame_count - 1;
-  if (args.has("frames")) {
-    std::smatch m;
-    const std::string text = args.get("frames");
-    if (!std::regex_match(text, m, std::regex("(-?[0-9]+)-(-?[0-9]+)")))
-      throw UsageError("oris solve: --frames expects A-B (inclusive frame numbers), got \"" + text + "\"");
-    const long a = std::stol(m[1].str()), b = std::stol(m[2].str());
-    if (a > b || a < first || b > last)
-      throw InputError(capture_path, "--frames",
-                       "a range A <= B within the capture's frames " + std::to_string(first) + ".." +
-                           std::to_string(last) + ", got " + text);
+  if (frame_range) {
+    const auto [a, b] = *frame_range;
+    if (a < first || b > last)
+      throw UsageError("oris solve: --frames " + args.get("frames") + " is outside the capture's frames " +
+                       std::to_string(first) + ".." + std::to_string(last) + " (" + capture_path + ")");
     first = static_cast<int>(a);
     last = static_cast<int>(b);
   }
@@ -311,6 +330,7 @@ int run_solve(int argc, char** argv) {
   if (args.has("weights-csv")) write_weights_csv(table, args.get("weights-csv"));
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (args.has("report")) write_file_atomically(args.get("report"), report.json(setup_ms, total_s).dump(1) + "\n");
+  files.commit();  // every output appears now, or none does
   if (!quiet) report.print_summary(out_path, setup_ms, total_s);
   return 0;
 }

@@ -5,6 +5,7 @@
 // `oris synth script --out W.csv [--frames N] [--first-frame F]` writes the scripted demo performance
 // (synth_script.h) as a weights CSV.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <thread>
 
 #include "arg_parser.h"
+#include "command_files.h"
 #include "commands.h"
 #include "oris/importer/capture_io.h"
 #include "oris/importer/input_error.h"
@@ -40,7 +42,11 @@ int run_synth_script(int argc, char** argv) {
   const long frames = args.get_int("frames");
   if (frames < 1 || frames > 10000000) throw UsageError("oris synth script: --frames must be at least 1");
   const WeightsTable table = synth::scripted_performance(static_cast<int>(frames), static_cast<int>(args.get_int("first-frame")));
+  CommandFiles files("oris synth script");
+  files.output("--out", args.get("out"));
+  files.check();
   write_weights_csv(table, args.get("out"));
+  files.commit();
   std::printf("%s: %ld frames, %zu columns\n", args.get("out").c_str(), frames, table.names.size());
   return 0;
 }
@@ -83,7 +89,18 @@ int run_synth(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
 
   const std::string rig_path = args.get("rig"), weights_path = args.get("weights");
+  const fs::path out = args.get("out");
+  CommandFiles files("oris synth");
+  files.input("--rig", rig_path);
+  files.input("--weights", weights_path);
+  if (args.has("cameras")) files.input("--cameras", args.get("cameras"));
+  files.output_folder("--out", out.string());
+  for (const char* name : {"capture.json", "cameras.json", "truth.pc2", "truth_weights.csv"})
+    files.output("--out", (out / name).string());
+  files.check();
   const LoadedRig loaded = load_rig(rig_path);
+  files.input("the rig's mesh", loaded.mesh_path);
+  files.check();
   const BlendshapeRig& rig = loaded.rig;
   const RigDescription& desc = loaded.description;
   const WeightsTable table = read_weights_csv(weights_path);
@@ -93,6 +110,11 @@ int run_synth(int argc, char** argv) {
                        "contiguous frame numbers (" + std::to_string(table.frames[i - 1] + 1) +
                            " next): truth.pc2 holds one mesh per frame");
   const WeightColumnMap map = map_weight_columns(table.names, rig);
+  if (map.unknown_columns.size() == table.names.size())
+    throw InputError(weights_path, "line 1",
+                     "expected at least one column naming a shape of " + rig_path + " (an ARKit name or one of the " +
+                         std::to_string(rig.shape_count()) + " shapes); none of its " +
+                         std::to_string(table.names.size()) + " columns drives one, so there is nothing to animate");
   if (!map.unknown_columns.empty()) {
     std::string list;
     for (const std::string& c : map.unknown_columns) list += (list.empty() ? "" : ", ") + c;
@@ -101,16 +123,19 @@ int run_synth(int argc, char** argv) {
   }
   if (!quiet && !map.undriven_shapes.empty())
     std::fprintf(stderr, "note: %zu shapes of the rig have no column and stay at 0\n", map.undriven_shapes.size());
+  // Weights are about 0..1 (ARKit's are in [0, 1]); past +-1000 a value is a mistake whose mesh would only
+  // fail later, as a truth.pc2 of non-finite floats.
+  for (Eigen::Index r = 0; r < table.values.rows(); ++r)
+    for (Eigen::Index c = 0; c < table.values.cols(); ++c)
+      if (!map.shapes_of_column[static_cast<size_t>(c)].empty() && std::abs(table.values(r, c)) > 1000.0)
+        throw InputError(weights_path, "line " + std::to_string(r + 2) + ", column " + table.names[static_cast<size_t>(c)],
+                         "expected a weight within +-1000, got " + message_number(table.values(r, c)));
   const Eigen::MatrixXd weights = rig_weights_from_table(table, map, rig.shape_count());
 
   std::vector<Camera> cameras;
   if (args.has("cameras")) cameras = read_cameras(args.get("cameras"));
   const synth::SynthScene scene = synth::make_synth_scene(rig, desc, cameras, rig_path);
 
-  const fs::path out = args.get("out");
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (!fs::is_directory(out)) throw InputError(out.string(), "", "a folder that can be created and written");
 
   const int n = static_cast<int>(table.frames.size());
   Capture capture;
@@ -134,6 +159,7 @@ int run_synth(int argc, char** argv) {
   truth.frames = table.frames;
   truth.values = weights;
   write_weights_csv(truth, (out / "truth_weights.csv").string());
+  files.commit();
 
   if (!quiet) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

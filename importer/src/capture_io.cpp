@@ -2,6 +2,7 @@
 #include "oris/importer/capture_io.h"
 
 #include <Eigen/LU>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -24,6 +25,14 @@ using json::member_path;
 constexpr const char* kCaptureFormat = "oris.capture";
 constexpr const char* kCamerasFormat = "oris.cameras";
 constexpr int kVersion = 1;
+
+// Magnitudes that survive being squared and summed (|x| <= 1e100); pixel positions further than
+// kPixelReach image sizes from the image, which no lens produces.
+constexpr double kMaxMagnitude = 1e100;
+constexpr double kMinProjectionConditioning = 1e-9;
+constexpr double kPixelReach = 10.0;
+constexpr double kMaxBundleReachM = 10.0;
+constexpr int kMaxImageSide = 65536;
 
 std::string frame_path(size_t f) {
   return element_path("frames", f);
@@ -116,6 +125,22 @@ namespace {
 
 // ---- Checks ----
 
+// A camera's 3x4 projection: finite entries of a size whose squares stay finite, and a left 3x3 (K R
+// up to scale) that is well conditioned. Its singular values are those of the intrinsics (about f, f
+// and 1 for a focal length of f pixels), so a ratio of smallest to largest below 1e-9 is no camera:
+// rows that repeat, a zero row, or rounding noise around them. The test is scale-free, unlike a
+// determinant compared with zero.
+void check_projection(const Eigen::Matrix<double, 3, 4>& projection, const std::string& file, const std::string& path) {
+  if (!projection.allFinite() || projection.cwiseAbs().maxCoeff() > kMaxMagnitude)
+    throw InputError(file, path, "expected a finite 3x4 projection with entries of magnitude at most 1e100");
+  const Eigen::Matrix3d left = projection.leftCols<3>();
+  const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(left).singularValues();
+  if (!(sv[0] > 0.0) || !(sv[2] > kMinProjectionConditioning * sv[0]))
+    throw InputError(file, path,
+                     "expected a projection whose left 3x3 is invertible (smallest / largest singular value " +
+                         message_number(sv[0] > 0.0 ? sv[2] / sv[0] : 0.0) + ", at least 1e-9 for a camera)");
+}
+
 void check_camera_list(const std::vector<Camera>& cameras, const std::string& file) {
   std::map<std::string, size_t> seen;
   for (size_t i = 0; i < cameras.size(); ++i) {
@@ -126,16 +151,14 @@ void check_camera_list(const std::vector<Camera>& cameras, const std::string& fi
       throw InputError(
           file, member_path(path, "name"),
           "expected unique camera names, \"" + c.name + "\" is also cameras[" + std::to_string(it->second) + "]");
-    if (c.width <= 0)
-      throw InputError(file, member_path(path, "width"), "expected a width > 0 pixels, got " + std::to_string(c.width));
-    if (c.height <= 0)
+    // Renders and footage are allocated at the camera's size: no sensor is 65,536 pixels a side.
+    if (c.width <= 0 || c.width > kMaxImageSide)
+      throw InputError(file, member_path(path, "width"),
+                       "expected a width > 0 pixels, at most 65536, got " + std::to_string(c.width));
+    if (c.height <= 0 || c.height > kMaxImageSide)
       throw InputError(file, member_path(path, "height"),
-                       "expected a height > 0 pixels, got " + std::to_string(c.height));
-    if (!c.projection.allFinite())
-      throw InputError(file, member_path(path, "projection"), "expected a finite 3x4 projection");
-    const Eigen::Matrix3d left = c.projection.leftCols<3>();
-    if (!(std::abs(left.determinant()) > 0.0))
-      throw InputError(file, member_path(path, "projection"), "expected a projection whose left 3x3 is invertible");
+                       "expected a height > 0 pixels, at most 65536, got " + std::to_string(c.height));
+    check_projection(c.projection, file, member_path(path, "projection"));
   }
 }
 
@@ -153,8 +176,14 @@ void check_known_camera(const Capture& capture, const std::string& camera, const
         "expected one of the capture's cameras (" + known_cameras(capture) + "), unknown camera \"" + camera + "\"");
 }
 
-void check_pixel(const Eigen::Vector2d& p, const std::string& file, const std::string& path) {
+void check_pixel(const Eigen::Vector2d& p, const Camera& camera, const std::string& file, const std::string& path) {
   if (!p.allFinite()) throw InputError(file, path, "expected a finite pixel position [u, v]");
+  const double reach = kPixelReach * std::max(camera.width, camera.height);
+  if (std::abs(p.x() - 0.5 * camera.width) > reach || std::abs(p.y() - 0.5 * camera.height) > reach)
+    throw InputError(file, path,
+                     "expected a pixel position within " + message_number(kPixelReach) + " image sizes of camera " +
+                         camera.name + "'s " + std::to_string(camera.width) + "x" + std::to_string(camera.height) +
+                         " image, got [" + message_number(p.x()) + ", " + message_number(p.y()) + "]");
 }
 
 void check_curve(const Capture& capture, const CurveTrack& curve, const std::string& file, const std::string& path) {
@@ -172,8 +201,9 @@ void check_curve(const Capture& capture, const CurveTrack& curve, const std::str
   if (curve.points.size() < 2)
     throw InputError(file, member_path(path, "points"),
                      "expected at least 2 points, got " + std::to_string(curve.points.size()));
+  const Camera& camera = capture.cameras[static_cast<size_t>(capture.find_camera(curve.camera))];
   for (size_t k = 0; k < curve.points.size(); ++k)
-    check_pixel(curve.points[k], file, element_path(member_path(path, "points"), k));
+    check_pixel(curve.points[k], camera, file, element_path(member_path(path, "points"), k));
 }
 
 // ---- Writing ----
@@ -236,15 +266,17 @@ void validate_capture_frame(const Capture& capture, const CaptureFrame& frame, s
   for (const auto& [camera, markers] : frame.markers) {
     const std::string camera_path = member_path(markers_path, camera);
     check_known_camera(capture, camera, file, camera_path);
+    const Camera& cam = capture.cameras[static_cast<size_t>(capture.find_camera(camera))];
     for (const auto& [name, pixel] : markers) {
       if (name.empty()) throw InputError(file, camera_path, "expected non-empty marker names");
-      check_pixel(pixel, file, member_path(camera_path, name));
+      check_pixel(pixel, cam, file, member_path(camera_path, name));
     }
   }
   for (const auto& [name, position] : frame.bundles) {
     if (name.empty()) throw InputError(file, member_path(path, "bundles"), "expected non-empty marker names");
-    if (!position.allFinite())
-      throw InputError(file, member_path(member_path(path, "bundles"), name), "expected a finite rig-space point [x, y, z]");
+    if (!position.allFinite() || position.cwiseAbs().maxCoeff() > kMaxMagnitude)
+      throw InputError(file, member_path(member_path(path, "bundles"), name),
+                       "expected a finite rig-space point [x, y, z] with coordinates of magnitude at most 1e100");
   }
   for (size_t c = 0; c < frame.curves.size(); ++c) check_curve(capture, frame.curves[c], file, curve_path(f, c));
 }
@@ -287,7 +319,17 @@ void validate_capture_frame_against_rig(const CaptureFrame& frame, size_t f, con
   for (const auto& [camera, on_camera] : frame.markers)
     for (const auto& [name, pixel] : on_camera)
       check_marker(name, member_path(member_path(member_path(frame_path(f), "markers"), camera), name));
-  for (const auto& [name, position] : frame.bundles) check_marker(name, member_path(member_path(frame_path(f), "bundles"), name));
+  for (const auto& [name, position] : frame.bundles) {
+    const std::string path = member_path(member_path(frame_path(f), "bundles"), name);
+    check_marker(name, path);
+    // A helmet camera films a face within a metre; a bundle 10 m from the rig's origin is a unit mistake.
+    if (position.norm() * desc.unit_m > kMaxBundleReachM)
+      throw InputError(file, path,
+                       "expected a rig-space point within " + message_number(kMaxBundleReachM) + " m of the rig's origin (" +
+                           message_number(kMaxBundleReachM / desc.unit_m) + " rig units at unit_m " +
+                           message_number(desc.unit_m) + "), got one " + message_number(position.norm() * desc.unit_m) +
+                           " m away");
+  }
   for (size_t c = 0; c < frame.curves.size(); ++c) {
     const std::string& contour = frame.curves[c].contour;
     if (!desc.contours.count(contour))

@@ -18,7 +18,8 @@ LoadedRig load_rig(const std::string& rig_json_path) {
   if (!fs::is_regular_file(mesh_path, ec))
     throw InputError(rig_json_path, "mesh",
                      "expected a glTF file relative to this file, \"" + mesh_path.string() + "\" does not exist");
-  loaded.rig = load_rig_gltf(mesh_path.string(), loaded.description.mesh_name);
+  loaded.mesh_path = mesh_path.string();
+  loaded.rig = load_rig_gltf(loaded.mesh_path, loaded.description.mesh_name);
   loaded.rig.unit_m = loaded.description.unit_m;  // the description is the authority on units
   validate_rig_description(loaded.description, loaded.rig, rig_json_path);
   return loaded;

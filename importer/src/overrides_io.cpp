@@ -14,6 +14,8 @@ namespace oris {
 
 namespace {
 
+constexpr double kMaxOverrideMagnitude = 1000.0;
+
 using json::element_path;
 using json::JsonField;
 using json::member_path;
@@ -69,8 +71,13 @@ void validate_overrides(const Overrides& overrides, const std::string& file) {
       const WeightOverride& o = layer.overrides[i];
       const std::string path = override_path(l, i);
       if (o.target.empty()) throw InputError(file, member_path(path, "target"), "expected a target name");
-      if (!std::isfinite(o.value)) throw InputError(file, member_path(path, "value"), "expected a finite number");
-      if (!std::isfinite(o.amount)) throw InputError(file, member_path(path, "amount"), "expected a finite number");
+      // Weights are about 0..1; stacked layers multiply, so a value past +-1000 is a mistake that would
+      // only show as a mesh of infinite size.
+      for (const auto& [field, v] : {std::pair{"value", o.value}, std::pair{"amount", o.amount}})
+        if (!std::isfinite(v) || std::abs(v) > kMaxOverrideMagnitude)
+          throw InputError(file, member_path(path, field),
+                           "expected a finite number within +-" + message_number(kMaxOverrideMagnitude) + ", got " +
+                               message_number(v));
       if (o.frames && (*o.frames)[0] > (*o.frames)[1])
         throw InputError(file, member_path(path, "frames"),
                          "expected [first, last] with first <= last, got [" + std::to_string((*o.frames)[0]) + ", " +
@@ -160,6 +167,20 @@ void write_overrides(const Overrides& overrides, const std::string& path) {
     throw InputError(path, e.path(), e.expected());
   }
   write_file_atomically(path, text);
+}
+
+std::vector<std::string> overrides_outside_frames(const Overrides& overrides, int first, int last) {
+  std::vector<std::string> out;
+  for (size_t l = 0; l < overrides.layers.size(); ++l) {
+    const auto& layer = overrides.layers[l];
+    for (size_t k = 0; k < layer.overrides.size(); ++k) {
+      const auto& o = layer.overrides[k];
+      if (!o.frames || ((*o.frames)[1] >= first && (*o.frames)[0] <= last)) continue;
+      out.push_back("layers[" + std::to_string(l) + "].overrides[" + std::to_string(k) + "] (" + o.target +
+                    ", frames " + std::to_string((*o.frames)[0]) + ".." + std::to_string((*o.frames)[1]) + ")");
+    }
+  }
+  return out;
 }
 
 }  // namespace oris

@@ -200,7 +200,13 @@ void check_description(const RigDescription& desc, const std::string& file) {
   check_markers(desc.markers, file);
   check_eyes(desc, file);
   check_contours(desc, file);
-  if (desc.corrective_vertices) check_indices(*desc.corrective_vertices, file, "corrective_vertices");
+  if (desc.corrective_vertices) {
+    if (desc.corrective_vertices->empty())
+      throw InputError(file, "corrective_vertices",
+                       "expected at least one vertex the corrective may move (leave the field out for all vertices, "
+                       "or solve with --no-correctives)");
+    check_indices(*desc.corrective_vertices, file, "corrective_vertices");
+  }
   check_indices(desc.fixed_vertices, file, "fixed_vertices");
   for (const auto& [name, vertices] : desc.regions) {
     if (name.empty()) throw InputError(file, "regions", "expected non-empty region names");

@@ -379,6 +379,12 @@ void ShotSolver::solve(int first_frame, int last_frame, ShotState& state,
         r.final_residuals.holdout_px = summarize(jobs[i].holdout, r.mesh, 1.0);
         r.fit_residuals.holdout_px = r.final_residuals.holdout_px;
       }
+      // Inputs are checked for finite, bounded values; this catches what they can still do together (a
+      // marker far from where its camera can see it, say) before it reaches the clip.
+      if (!r.weights.allFinite() || !r.corrective.allFinite() || !r.mesh.allFinite())
+        throw InputError(capture_file_, "frame " + std::to_string(r.frame),
+                         "a frame the solve can fit: its markers, bundles and curves gave non-finite weights or "
+                         "correctives (check them against the cameras' projections)");
       state.corrective = r.corrective;
       if (r.frame >= emit_from) sink(r);
     }

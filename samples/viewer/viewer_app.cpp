@@ -12,6 +12,7 @@
 #include <cstdlib>
 
 #include "arg_parser.h"
+#include "command_files.h"
 #include "oris/importer/capture_io.h"
 #include "oris/importer/clip_overrides_bake.h"
 #include "oris/importer/input_error.h"
@@ -71,6 +72,15 @@ std::optional<ViewerOptions> parse_viewer_options(int argc, char** argv) {
                               " ...; without a clip the window opens empty: see --help)");
   if (o.frame && o.screenshot.empty() && o.script.empty() && !o.bake.empty())
     throw cli::UsageError("oris-viewer: --frame applies to the window or --screenshot, not to --bake");
+  // --bake over the clip it reads, a screenshot over the overrides, a FIFO as an output: refused here.
+  cli::CommandFiles files("oris-viewer");
+  for (auto [flag, path] : {std::pair{"CLIP.glb", &o.clip}, std::pair{"--overrides", &o.overrides},
+                            std::pair{"--capture", &o.capture}, std::pair{"--rig", &o.rig},
+                            std::pair{"--script", &o.script}})
+    if (!path->empty()) files.input(flag, *path);
+  for (auto [flag, path] : {std::pair{"--screenshot", &o.screenshot}, std::pair{"--bake", &o.bake}})
+    if (!path->empty()) files.output(flag, *path);
+  files.check();
   return o;
 }
 

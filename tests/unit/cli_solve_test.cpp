@@ -538,13 +538,15 @@ TEST(CliSolve, BadInputExits1NamingTheFileOrFlagAndWritesNothing) {
   expect_refused("curve_camera", 1, {}, {unknown_camera.string(), "hmc_nowhere"}, &unknown_camera);
 
   expect_refused("exclude_unknown", 1, {"--exclude-shapes", "mouthSmile_L,notAShape"}, {"--exclude-shapes", "notAShape"});
-  expect_refused("frames_before", 1, {"--frames", "95-104"}, {"--frames", s.capture.string()});
-  expect_refused("frames_after", 1, {"--frames", "110-113"}, {"--frames"});
-  expect_refused("frames_reversed", 1, {"--frames", "108-105"}, {"--frames"});
 }
 
 TEST(CliSolve, BadUsageExits2AndWritesNothing) {
   expect_refused("frames_single", 2, {"--frames", "5"}, {"--frames"});
+  // A range the capture does not hold is the flag's fault, not the file's: exit 2, as `oris render --frame`.
+  expect_refused("frames_before", 2, {"--frames", "95-104"}, {"--frames", shot().capture.string(), "101..112"});
+  expect_refused("frames_after", 2, {"--frames", "110-113"}, {"--frames", "101..112"});
+  expect_refused("frames_reversed", 2, {"--frames", "108-105"}, {"--frames", "A <= B"});
+  expect_refused("frames_words", 2, {"--frames", "a-b"}, {"--frames"});
   expect_refused("threads_zero", 2, {"--threads", "0"}, {"--threads"});
   expect_refused("unknown_flag", 2, {"--bogus"}, {"--bogus"});
   expect_refused("codec_unknown", 2, {"--corrective-codec", "draco"}, {"--corrective-codec", "draco"});

@@ -320,6 +320,11 @@ std::vector<MalformedCase> malformed_cases() {
        rig_json([](json& j) { j["fixed_vertices"][1] = 2.5; }),
        {"fixed_vertices[1]", "expected an integer, got 2.5"}},
 
+      {"rig: corrective_vertices empty",
+       kRigFile,
+       rig_json([](json& j) { j["corrective_vertices"] = json::array(); }),
+       {"corrective_vertices", "at least one vertex", "leave the field out"}},
+
       // ---- rig description against its mesh ----
       {"rig: vertex index out of range",
        kRigFile,
@@ -465,6 +470,48 @@ std::vector<MalformedCase> malformed_cases() {
          j["cameras"][0]["projection"] = {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}};
        }),
        {"cameras[0].projection", "invertible"}},
+      {"capture: projection with two equal rows (determinant rounds to about -3e-11)",
+       kCaptureFile,
+       capture_json([](json& j) {
+         j["cameras"][0]["projection"] = {{1500.1, 0.3, 960.7, 0.1}, {1500.1, 0.3, 960.7, 0.1}, {0.001, 0.002, 1, 20}};
+       }),
+       {"cameras[0].projection", "invertible", "singular value"}},
+      {"capture: projection with entries whose squares overflow",
+       kCaptureFile,
+       capture_json([](json& j) { j["cameras"][1]["projection"][0][3] = 1e200; }),
+       {"cameras[1].projection", "magnitude at most 1e100"}},
+      {"capture: marker whose squares overflow",
+       kCaptureFile,
+       capture_json([](json& j) {
+         j["frames"][0]["markers"]["hmc_left"]["m0"] = {1e308, 1e308};
+       }),
+       {"frames[0].markers.hmc_left.m0", "within 10 image sizes", "1920x1080"}},
+      {"capture: marker 25 image widths away",
+       kCaptureFile,
+       capture_json([](json& j) {
+         j["frames"][0]["markers"]["hmc_right"]["m1"] = {48000, 400};
+       }),
+       {"frames[0].markers.hmc_right.m1", "within 10 image sizes", "48000"}},
+      {"capture: curve point far outside its camera",
+       kCaptureFile,
+       capture_json([](json& j) {
+         j["frames"][0]["curves"][1]["points"][2] = {100, -1e9};
+       }),
+       {"frames[0].curves[1].points[2]", "within 10 image sizes"}},
+      {"capture: bundle whose squares overflow",
+       kCaptureFile,
+       capture_json([](json& j) {
+         j["frames"][0]["bundles"]["m1"] = {1.0, 1e200, 3.0};
+       }),
+       {"frames[0].bundles.m1", "magnitude at most 1e100"}},
+      {"capture: bundle 50 m from the rig",
+       kCaptureFile,
+       capture_against_rig(
+           [](json& j) {
+             j["frames"][0]["bundles"]["m1"] = {5000.0, 0.0, 0.0};
+           },
+           no_rig_change),
+       {"frames[0].bundles.m1", "within 10 m", "1000 rig units", "got one 50 m away"}},
       {"capture: zero width",
        kCaptureFile,
        capture_json([](json& j) { j["cameras"][0]["width"] = 0; }),
@@ -516,6 +563,14 @@ std::vector<MalformedCase> malformed_cases() {
        kCamerasFile,
        cameras_json([](json& j) { j["cameras"] = json::array(); }),
        {"cameras", "at least 1 camera"}},
+      {"cameras: singular projection",
+       kCamerasFile,
+       cameras_json([](json& j) { j["cameras"][1]["projection"][2] = {0, 0, 0, 20}; }),
+       {"cameras[1].projection", "invertible"}},
+      {"cameras: a sensor a million pixels wide",
+       kCamerasFile,
+       cameras_json([](json& j) { j["cameras"][0]["width"] = 1000000; }),
+       {"cameras[0].width", "at most 65536", "1000000"}},
       {"cameras: height negative",
        kCamerasFile,
        cameras_json([](json& j) { j["cameras"][1]["height"] = -1080; }),
@@ -619,6 +674,14 @@ std::vector<MalformedCase> malformed_cases() {
       {"csv: empty file", kCsvFile, csv(""), {"line 1", "empty"}},
 
       // ---- overrides ----
+      {"overrides: a value whose mesh overflows",
+       kOverridesFile,
+       overrides_json([](json& j) { j["layers"][0]["overrides"][1]["value"] = 1e308; }),
+       {"layers[0].overrides[1].value", "within +-1000", "1e+308"}},
+      {"overrides: an amount past 1000",
+       kOverridesFile,
+       overrides_json([](json& j) { j["layers"][0]["overrides"][0]["amount"] = -5000; }),
+       {"layers[0].overrides[0].amount", "within +-1000", "-5000"}},
       {"overrides: wrong format",
        kOverridesFile,
        overrides_json([](json& j) { j["format"] = "oris.override"; }),

@@ -42,9 +42,10 @@ std::uint64_t bits(double v) {
   return std::bit_cast<std::uint64_t>(v);
 }
 
-// Doubles that a printer with too few digits would not bring back.
+// Doubles that a printer with too few digits would not bring back (all within a camera's reach, as
+// the capture reader checks pixel positions).
 double tricky(std::mt19937& rng) {
-  static const double special[] = {1.0 / 3.0, 0.1, -0.0, 1e-300, 5e-324, 123456789.123456789, std::nextafter(1.0, 2.0),
+  static const double special[] = {1.0 / 3.0, 0.1, -0.0, 1e-300, 5e-324, 12345.678901234567, std::nextafter(1.0, 2.0),
                                    -2.0 / 7.0};
   std::uniform_int_distribution<int> pick(0, 15);
   const int k = pick(rng);

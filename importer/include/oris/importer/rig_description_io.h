@@ -25,6 +25,7 @@ std::string format_rig_description(const RigDescription& desc);
 struct LoadedRig {
   RigDescription description;
   BlendshapeRig rig;
+  std::string mesh_path;  // the glb the description names, as opened
 };
 LoadedRig load_rig(const std::string& rig_json_path);
 

@@ -1,0 +1,47 @@
+// CommandFiles: what one `oris` subcommand reads and writes, checked before any work and committed
+// together at the end (spec/cli.md: a failed or interrupted run leaves no partial output).
+//   check():  bad usage (UsageError, exit 2) when an output is one of the inputs or another output
+//             (the same file after following links, hard links included, or the same new path);
+//             bad input (InputError naming the path, exit 1) when an output's folder is missing, not a
+//             folder or not writable, or the output exists and is not a regular file.
+//             An output folder (the command writes files into it) may be new: check() creates it once
+//             everything else passed, and it is removed again (if still empty) when the run fails.
+//   commit(): renames every output written since construction into place together (CommitGroup);
+//             without it, or when it throws, none of them is left.
+// Paths are as given on the command line; `what` names the flag or argument in messages.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "oris/importer/commit_group.h"
+
+namespace oris::cli {
+
+class CommandFiles {
+ public:
+  explicit CommandFiles(std::string command);  // "oris solve"
+  ~CommandFiles();                              // without commit(): removes the folders check() created
+  CommandFiles(const CommandFiles&) = delete;
+  CommandFiles& operator=(const CommandFiles&) = delete;
+
+  void input(const std::string& what, const std::string& path);
+  void output(const std::string& what, const std::string& path);
+  void output_folder(const std::string& what, const std::string& path);
+  // An output whose folder check() creates when missing (merge, retarget and rig from-obj did so always).
+  void output_creating_folder(const std::string& what, const std::string& path);
+  void check();  // may be called again after more inputs are known (a rig's mesh)
+  void commit();
+
+ private:
+  struct Entry {
+    std::string what, path;
+  };
+  std::string command_;
+  std::vector<Entry> inputs_, outputs_, folders_;
+  std::vector<std::string> created_folders_;  // deepest last
+  bool committed_ = false;
+  CommitGroup group_;
+};
+
+}  // namespace oris::cli
