@@ -13,6 +13,7 @@
 
 #include "oris/importer/deformation_transfer.h"
 #include "oris/importer/input_error.h"
+#include "oris/importer/parallel_for.h"
 
 namespace oris {
 
@@ -37,30 +38,6 @@ std::vector<float> to_floats(const Vertices& v) {
 }
 
 // Runs job(i) for i in [0, count) on `threads` workers; the first exception is rethrown here.
-template <class Job>
-void parallel_for(int count, int threads, const Job& job) {
-  std::atomic<int> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&] {
-    for (int i = next++; i < count; i = next++) {
-      try {
-        job(i);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        next = count;  // stop handing out work
-      }
-    }
-  };
-  const int n = std::max(1, std::min(threads, count));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < n; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-}
-
 // pose += sum_k weights[k] deltas[k] (weights of one frame, #T).
 void add_shapes(Vertices& pose, const float* weights, const std::vector<Vertices>& deltas) {
   for (size_t k = 0; k < deltas.size(); ++k)

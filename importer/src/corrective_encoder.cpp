@@ -25,6 +25,8 @@
 #include <utility>
 
 #include "oris/corrective_stream.h"
+#include "oris/importer/error_summary.h"
+#include "oris/importer/parallel_for.h"
 
 namespace oris {
 namespace {
@@ -45,32 +47,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 int chunk_count(Eigen::Index n, Eigen::Index chunk) { return int((n + chunk - 1) / chunk); }
-
-// Runs work(c) for every chunk c in [0, chunks) on up to `threads` threads; rethrows the first failure.
-void for_each_chunk(int chunks, int threads, const std::function<void(int)>& work) {
-  threads = std::max(1, std::min(threads, chunks));
-  if (threads == 1) {
-    for (int c = 0; c < chunks; ++c) work(c);
-    return;
-  }
-  std::atomic<int> next{0};
-  std::mutex failure_mutex;
-  std::exception_ptr failure;
-  const auto run = [&] {
-    try {
-      for (int c = next++; c < chunks; c = next++) work(c);
-    } catch (...) {
-      const std::lock_guard<std::mutex> lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
-      next = chunks;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(run);
-  run();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-}
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("encode_correctives: " + what);
@@ -110,21 +86,21 @@ void read_frames(const CorrectiveFrames& frames, Eigen::Index f0, Eigen::Index m
   if (mean) out.rowwise() -= Eigen::Map<const Eigen::RowVectorXf>(mean->data(), n);
 }
 
-// The max and the p99 (the value at rank floor((n - 1) x 0.99) in increasing order, as std::nth_element
-// picks it) of n non-negative float errors that produce(chunk, errors) makes twice, chunk by chunk,
+// The max and the p99 (nearest rank, error_summary.h: 0-based index ceil(0.99 n) - 1 in increasing
+// order) of n non-negative float errors that produce(chunk, errors) makes twice, chunk by chunk,
 // without their being stored: pass 0 counts them by their top 16 bits (a non-negative float's bits
 // order as it does), pass 1 counts the low 16 bits of those in the bucket that holds the rank.
 template <typename Produce>
 void streamed_max_p99(int chunks, int threads, uint64_t n, const Produce& produce, double& max_mm, double& p99_mm) {
   if (n == 0) return;
-  uint64_t target = uint64_t(double(n - 1) * 0.99);
+  uint64_t target = nearest_rank_index(n, 0.99);
   std::vector<uint64_t> counts(65536, 0);
   std::mutex merge;
   uint32_t largest = 0;
   uint32_t bucket = 0;
   for (int pass = 0; pass < 2; ++pass) {
     std::fill(counts.begin(), counts.end(), 0);
-    for_each_chunk(chunks, threads, [&](int chunk) {
+    parallel_for(chunks, threads, [&](int chunk) {
       std::vector<float> errors;
       produce(chunk, errors);
       std::vector<uint32_t> local(65536, 0);
@@ -190,7 +166,7 @@ Eigen::MatrixXd gram_matrix(const RowMatrixF& x, int threads) {
   for (int i = 0; i < tiles; ++i)
     for (int j = 0; j <= i; ++j) pairs.emplace_back(i, j);
   Eigen::MatrixXd gram(n, n);
-  for_each_chunk(int(pairs.size()), threads, [&](int p) {
+  parallel_for(int(pairs.size()), threads, [&](int p) {
     const auto [i, j] = pairs[size_t(p)];
     const Eigen::Index r0 = Eigen::Index(i) * kGramTileFrames, c0 = Eigen::Index(j) * kGramTileFrames;
     const Eigen::Index rows = std::min<Eigen::Index>(kGramTileFrames, n - r0);
@@ -260,12 +236,12 @@ ShotPca shot_pca(const CorrectiveFrames& frames, int wanted, int threads) {
   pca.basis.resize(n, rank);
   pca.coefficients.resize(frame_count, rank);
   if (rank == 0) return pca;
-  for_each_chunk(chunk_count(n, kFloatChunk), threads, [&](int c) {
+  parallel_for(chunk_count(n, kFloatChunk), threads, [&](int c) {
     const Eigen::Index j0 = Eigen::Index(c) * kFloatChunk, m = std::min(kFloatChunk, n - j0);
     pca.basis.middleRows(j0, m) = xb.middleCols(j0, m).transpose() * scaled_u;
   });
   RowMatrixF().swap(xb);
-  for_each_chunk(chunk_count(frame_count, kFrameChunk), threads, [&](int c) {
+  parallel_for(chunk_count(frame_count, kFrameChunk), threads, [&](int c) {
     const Eigen::Index f0 = Eigen::Index(c) * kFrameChunk, m = std::min<Eigen::Index>(kFrameChunk, frame_count - f0);
     RowMatrixF centred;
     read_frames(frames, f0, m, &pca.mean, centred);
@@ -412,7 +388,7 @@ Candidate make_candidate(const ExactInputs& in, int rank, bool keep_residual) {
   std::vector<std::vector<uint8_t>> chunk_bytes(static_cast<size_t>(chunks));
   std::vector<uint32_t> frame_bytes(size_t(in.frame_count), 0);
   const double step = double(in.grid_step_m);
-  for_each_chunk(chunks, in.threads, [&](int chunk) {
+  parallel_for(chunks, in.threads, [&](int chunk) {
     std::vector<float> base(in.floats);
     std::vector<int32_t> q(in.floats);
     std::vector<uint8_t>& bytes = chunk_bytes[size_t(chunk)];
@@ -470,7 +446,7 @@ void encode_exact(const CorrectiveFrames& frames, const ShotPca& pca, const Corr
   in.grid_step_m = float(2e-3 * options.tolerance_mm / std::sqrt(3.0) * 0.999);
   in.threads = options.threads;
   Eigen::MatrixXf projections16(largest, frame_count), projections8(largest, frame_count);
-  for_each_chunk(chunk_count(frame_count, kFrameChunk), options.threads, [&](int c) {
+  parallel_for(chunk_count(frame_count, kFrameChunk), options.threads, [&](int c) {
     const Eigen::Index f0 = Eigen::Index(c) * kFrameChunk, m = std::min<Eigen::Index>(kFrameChunk, frame_count - f0);
     RowMatrixF centred;
     read_frames(frames, f0, m, &pca.mean, centred);
@@ -620,7 +596,7 @@ void encode_portable(const std::vector<uint32_t>& vertices, const CorrectiveFram
   const auto errors_m = [&](int p0, int p1) {
     const size_t ranks = size_t(p1 - p0 + 1);
     std::vector<float> chunk_max(size_t(chunks) * ranks, 0.0f);
-    for_each_chunk(chunks, options.threads, [&](int chunk) {
+    parallel_for(chunks, options.threads, [&](int chunk) {
       const int f0 = chunk * kFrameChunk, f1 = std::min(frame_count, (chunk + 1) * kFrameChunk);
       RowMatrixF x;
       read_frames(frames, f0, f1 - f0, nullptr, x);

@@ -10,6 +10,7 @@
 #include "json_fields.h"
 #include "oris/importer/atomic_file.h"
 #include "oris/importer/creature_sculpt.h"
+#include "oris/importer/error_summary.h"
 #include "oris/importer/input_error.h"
 #include "oris/importer/solve_contour_correspondence.h"
 #include "oris/importer/solve_corrective.h"
@@ -316,21 +317,11 @@ LipPortion LipSyncDeformer::threshold_portion() const { return impl_->threshold;
 
 namespace {
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t i = static_cast<size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
-  return v[std::min(i, v.size() - 1)];
-}
-
-void summarize(const std::vector<double>& v, double& mean, double& p99, double& max) {
-  mean = p99 = max = 0.0;
-  if (v.empty()) return;
-  double sum = 0.0;
-  for (double x : v) sum += x;
-  mean = sum / static_cast<double>(v.size());
-  p99 = percentile(v, 0.99);
-  max = *std::max_element(v.begin(), v.end());
+void summarize(std::vector<double> v, double& mean, double& p99, double& max) {
+  const ErrorSummary s = summarize_errors(v);
+  mean = s.mean;
+  p99 = s.p99;
+  max = s.max;
 }
 
 void recompute(LipSyncMetrics& m) {

@@ -9,7 +9,9 @@
 #include <thread>
 
 #include "oris/importer/capture_io.h"
+#include "oris/importer/error_summary.h"
 #include "oris/importer/input_error.h"
+#include "oris/importer/parallel_for.h"
 #include "oris/importer/solve_eyelid_cornea.h"
 #include "oris/importer/solve_point_constraints.h"
 
@@ -69,10 +71,12 @@ bool tracks_anything(const CaptureFrame& frame, bool use_curves) {
 ResidualSummary summarize(const std::vector<PointConstraint>& constraints, const Vertices& mesh, double scale) {
   ResidualSummary s;
   if (constraints.empty()) return s;
-  const Eigen::VectorXd errors = constraint_errors(constraints, mesh) * scale;
-  s.count = static_cast<int>(errors.size());
-  s.rms = std::sqrt(errors.squaredNorm() / static_cast<double>(errors.size()));
-  s.max = errors.maxCoeff();
+  const Eigen::VectorXd scaled = constraint_errors(constraints, mesh) * scale;
+  std::vector<double> errors(scaled.data(), scaled.data() + scaled.size());
+  const ErrorSummary e = summarize_errors(errors);
+  s.count = static_cast<int>(e.count);
+  s.rms = e.rms;
+  s.max = e.max;
   return s;
 }
 
@@ -355,19 +359,8 @@ void ShotSolver::solve(int first_frame, int last_frame, ShotState& state,
       solve_step1(listed ? *listed : untracked, state, jobs[i]);
     }
 
-    if (options_.threads == 1 || count == 1) {
-      for (Step2Job& job : jobs) solve_step2(job);
-    } else {
-      std::atomic<size_t> next{0};
-      auto worker = [&] {
-        for (size_t i = next++; i < count; i = next++) solve_step2(jobs[i]);
-      };
-      std::vector<std::thread> pool;
-      const size_t n = std::min(count, static_cast<size_t>(options_.threads));
-      for (size_t t = 1; t < n; ++t) pool.emplace_back(worker);
-      worker();
-      for (std::thread& t : pool) t.join();
-    }
+    // A step 2 that throws on a worker is rethrown here, on the caller's thread.
+    parallel_for(static_cast<int>(count), options_.threads, [&](int i) { solve_step2(jobs[static_cast<size_t>(i)]); });
 
     for (size_t i = 0; i < count; ++i) {
       FrameSolve& r = jobs[i].result;

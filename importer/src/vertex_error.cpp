@@ -7,27 +7,11 @@
 
 namespace oris {
 
-double percentile_in_place(std::vector<double>& values, double q) {
-  if (values.empty()) return 0.0;
-  const size_t rank = static_cast<size_t>(std::ceil(q * static_cast<double>(values.size())));
-  const size_t k = std::min(values.size() - 1, rank == 0 ? 0 : rank - 1);
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
-  return values[k];
-}
-
 namespace {
 
 ErrorStats stats_of(std::vector<double>& errors) {
-  ErrorStats s;
-  if (errors.empty()) return s;
-  double sum = 0.0;
-  for (double e : errors) {
-    sum += e;
-    s.max_mm = std::max(s.max_mm, e);
-  }
-  s.mean_mm = sum / static_cast<double>(errors.size());
-  s.p99_mm = percentile_in_place(errors, 0.99);
-  return s;
+  const ErrorSummary s = summarize_errors(errors);
+  return {s.mean, s.p99, s.max};
 }
 
 }  // namespace

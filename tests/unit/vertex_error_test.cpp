@@ -1,3 +1,4 @@
+#include "oris/importer/error_summary.h"
 #include "oris/importer/vertex_error.h"
 
 #include <gtest/gtest.h>

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "../../src/ict_parts.h"
+#include "oris/importer/parallel_for.h"
 #include "oris/importer/sphere_fit.h"
 #include "oris/render/camera.h"
 #include "oris/synth/curve_noise.h"
@@ -215,56 +216,20 @@ Capture synthesize_capture(const SynthScene& scene, const Eigen::MatrixXd& weigh
   capture.frame_count = n > 0 ? frame_numbers.back() - frame_numbers.front() + 1 : 0;
   capture.frames.resize(static_cast<size_t>(n));
 
-  std::atomic<int> next{0}, done{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  auto work = [&] {
-    try {
-      SynthRenderers gl;
-      for (int i = next++; i < n; i = next++) {
+  std::atomic<int> done{0};
+  int reported = 0;
+  parallel_for_with_state(
+      n, std::max(1, options.threads), [] { return std::make_unique<SynthRenderers>(); },
+      [&](std::unique_ptr<SynthRenderers>& gl, int i) {
         const Vertices V = scene.rig->evaluate(weights.row(i).transpose());
-        capture.frames[static_cast<size_t>(i)] = synthesize_frame(scene, V, frame_numbers[static_cast<size_t>(i)], i, options, gl);
+        capture.frames[static_cast<size_t>(i)] =
+            synthesize_frame(scene, V, frame_numbers[static_cast<size_t>(i)], i, options, *gl);
         ++done;
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
-      next = n;
-    }
-  };
-  const int threads = std::clamp(options.threads, 1, std::max(1, n));
-  std::vector<std::thread> pool;
-  if (threads > 1)
-    for (int t = 0; t < threads; ++t) pool.emplace_back(work);
-  if (threads == 1) {
-    // Single-threaded: report after each frame from this thread.
-    try {
-      SynthRenderers gl;
-      for (int i = 0; i < n; ++i) {
-        const Vertices V = scene.rig->evaluate(weights.row(i).transpose());
-        capture.frames[static_cast<size_t>(i)] = synthesize_frame(scene, V, frame_numbers[static_cast<size_t>(i)], i, options, gl);
-        if (progress) progress(i + 1);
-      }
-    } catch (...) {
-      failure = std::current_exception();
-    }
-  } else {
-    int reported = 0;
-    while (true) {
-      bool finished;
-      {
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        finished = done.load() >= n || failure != nullptr;
-      }
-      const int d = done.load();
-      if (progress && d != reported) progress(reported = d);
-      if (finished) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-  }
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-  if (progress && threads > 1 && done.load() == n) progress(n);
+      },
+      [&] {
+        if (progress && done.load() != reported) progress(reported = done.load());
+      });
+  if (progress && reported != n) progress(n);
   return capture;
 }
 

@@ -6,11 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "oris/importer/error_summary.h"
 #include "oris/importer/point_cache.h"
 
 namespace oris {
 
-// Summary statistics of a set of per-vertex errors, mm.
+// Summary statistics of a set of per-vertex errors, mm (summarize_errors, error_summary.h).
 struct ErrorStats {
   double mean_mm = 0.0;
   double p99_mm = 0.0;  // 99th percentile (nearest rank)
@@ -36,8 +37,5 @@ struct VertexErrorReport {
 VertexErrorReport measure_vertex_error(const PointCache& truth, const PointCache& solved,
                                        const std::map<std::string, std::vector<int>>& regions,
                                        const std::string& truth_file = "truth", const std::string& solved_file = "solved");
-
-// Nearest-rank percentile (0 < q <= 1) of `values` (reordered in place); 0 when empty.
-double percentile_in_place(std::vector<double>& values, double q);
 
 }  // namespace oris
