@@ -1,7 +1,10 @@
 // Step 1 of the solve for one frame (paper section 4.3, eq. 3): the blendshape weights that best fit
 // the frame's point constraints (markers, bundles, contours: all PointConstraint) within the rig
 // description's weight bounds, solved exactly (solve_bounded_least_squares), warm-started from the
-// previous frame, optionally smoothed: + smooth |w - w_prev|^2 (--smooth, 0 = off).
+// previous frame, optionally smoothed: + smooth |w - w_prev|^2 (--smooth, 0 = off). Weights are
+// unitless, meshes in rig units. fit() is const: frames may be fitted at once on one BlendshapeFit.
+// Errors: InputError for an unknown --exclude-shapes name, std::invalid_argument for mis-sized inputs.
+// docs/solve.md, "Step 1: the bounded fit".
 #pragma once
 
 #include <Eigen/Core>

@@ -1,18 +1,10 @@
-// Exact box-constrained least squares (step 1 of the solve, paper eq. 3):
-//
+// Exact box-constrained least squares, step 1 of the solve (paper eq. 3):
 //   min_w |A w - b|^2 + lambda |w - w_prev|^2   subject to  lo <= w <= hi
-//
-// on the normal equations H = A^T A + lambda I (n x n, n = #shapes, ~60), f = A^T b + lambda w_prev,
-// i.e. min 1/2 w^T H w - f^T w. A primal active-set method (the BVLS of Stark and Parker 1995 on the
-// normal equations): each iteration minimizes over the free variables with the bound ones held, steps
-// as far towards that minimum as the box allows, and binds the variables that block; at a free
-// minimum it frees the bound variables whose gradient points into the box (all of them in the first
-// two such rounds, then the single worst one, the rule that guarantees termination), and stops when
-// none does: the KKT conditions, to 1e-13 of the gradient's scale. Rank-deficient H (shapes no
-// constraint sees) is handled: pivoted LDLT with negligible pivots dropped, checked, else the
-// least-norm step through the eigendecomposition (for least squares the free subproblem is always
-// consistent). lo == hi fixes a variable. Warm-started from the previous frame's solution and active
-// set, it needs one solve when the active set is unchanged.
+// on the normal equations H = A^T A + lambda I (n x n, n = #shapes), by a primal active-set method (BVLS
+// on the normal equations) that stops at the KKT conditions; rank-deficient H and lo == hi are handled,
+// and a warm start with an unchanged active set needs one solve. Pure functions (safe to call
+// concurrently). Errors: std::invalid_argument on mismatched sizes or lo > hi. The method:
+// docs/solve.md, "Step 1: the bounded fit".
 #pragma once
 
 #include <Eigen/Core>

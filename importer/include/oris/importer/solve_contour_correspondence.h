@@ -1,13 +1,11 @@
-// Contour-to-curve correspondence (paper 4.2): per camera and frame, each traced curve is matched to
-// the rig's candidate edge-contour with the most silhouette edges seen from that camera on the previous
-// frame's mesh (the "occluding contour"); the chosen chain is cut to the curve's span, its vertices are
-// projected, its end points go to the closest points of the traced polyline and its interior vertices
-// follow by normalized arc length. The result is 2D point constraints for eq. 1.
-//
+// Contour-to-curve correspondence (paper 4.2): per camera and frame, each traced curve is matched to the
+// rig's candidate edge-contour with the most silhouette edges on the mesh it is chosen on; the chain is cut
+// to the curve's span and projected, its end points go to the closest curve points and its interior by
+// normalized arc length: 2D point constraints (eq. 1). Units: rig units, pixels. Pure functions (safe to
+// call concurrently). Errors: InputError naming `file` (an unknown camera, a curve of fewer than 2
+// points), std::invalid_argument for a projection_mesh of another size.
 //   ContourSetup setup = make_contour_setup(rig.neutral, rig.triangles, desc);   // once per shot
-//   ContourChoices previous;                                                      // empty on frame 0
 //   ContourCorrespondence c = contour_correspondence(setup, capture.cameras, frame, V_prev, previous);
-//   previous = c.choices;  // or keep the first frame's for --fixed-contours (ContourOptions::fixed)
 #pragma once
 
 #include <Eigen/Core>

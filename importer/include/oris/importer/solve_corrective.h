@@ -1,33 +1,11 @@
-// Step 2 of the solve (paper section 4.3, eq. 4): the out-of-subspace corrective dV on top of the
-// blendshape fit V_blend,
-//
-//   min_dV  w_L ||L dV||^2 + sum_c omega_c ||r_c(V_blend + dV)||^2,   dV = 0 on fixed and non-corrective vertices
-//
-// with L the cotangent Laplacian (solve_cotangent_laplacian.h) of the neutral mesh on the triangles among
-// the corrective vertices, and r_c a PointConstraint (solve_point_constraints.h) on its skin point
-// x = sum_k weights[k] V[vertices[k]] (a slot with weight 0 is unused), rows from constraint_rows(): a pixel
-// constraint is eq. 1, algebraic ([m_x P_2 - P_0; m_y P_2 - P_1] [x; 1], linear in x) with energy
-// omega * inverse_depth^2 * |residual|^2; a 3D one is eq. 2 with energy omega * |x - p|^2. Markers and curve
-// points use eq. 1, bundles and lid points eq. 2.
-//
-// Exact and fast. The normal matrix is kron(N, I3) + U^T W U with N = w_L K^T K (K = L's columns of the
-// free vertices) constant per shot and U the few hundred constraint rows of the frame. N is factored once
-// (SimplicialLDLT, AMD ordering); G = N^-1 restricted to the vertices constraints touch is cached by
-// prepare() (called at construction for `constrained_hint`). Per frame, the Woodbury / push-through identity
-//   x = M0^-1 U^T (W^-1 + U M0^-1 U^T)^-1 b,   M0 = kron(N, I3),   (U M0^-1 U^T)_ij = (b_i^T G b_j)(q_i . q_j)
-// costs one dense k x k Cholesky (k <= 3 x distinct surface points: rows on the same surface point are
-// merged first) and one 3-column back-substitution with N. solve_direct() (sparse LDLT of the whole
-// normal matrix) and solve_qr() (SparseQR of the stacked least-squares system, the paper's method) reach
-// the same minimizer and are kept as references. The cache holds a dense #cached x #cached block (8 bytes
-// each: 1,682 ICT-FaceKit marker and candidate vertices take 23 MB).
-//
-// Threads: after construction and prepare(), solve(), solve_direct() and solve_qr() are const and touch
-// only locals and read-only members (SimplicialLDLT::solve on the const factor, local right-hand sides), so
-// several threads may solve different frames at once. prepare() mutates the cache: call it before the
-// threads start, never concurrently with a solve.
-//
-// A connected piece of the corrective mesh holding no fixed vertex would leave dV free to translate; such
-// vertices get a tiny damping eps ||dV||^2 (eps = 1e-9 x the mean diagonal of N) so the minimizer is unique.
+// CorrectiveSolver: step 2 of the solve (paper section 4.3, eq. 4), the out-of-subspace corrective dV on
+// top of the blendshape fit V_blend: min w_L ||L dV||^2 + sum_c omega_c ||r_c(V_blend + dV)||^2, with L the
+// cotangent Laplacian of the neutral among the corrective vertices, r_c the point constraints
+// (solve_point_constraints.h), dV = 0 on fixed and non-corrective vertices. Units: rig units, #V x 3.
+// Threads: after construction and prepare(), solve(), solve_direct() and solve_qr() are const and may run
+// on several threads at once; prepare() must not run during a solve. Errors: InputError on bad input,
+// std::logic_error for a constraint on a vertex not prepare()d. The factored normal matrix, the Woodbury
+// solve and the damping: docs/solve.md, "Step 2: the corrective".
 #pragma once
 
 #include <Eigen/Core>

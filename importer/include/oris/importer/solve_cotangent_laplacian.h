@@ -1,17 +1,10 @@
 // The cotangent-weighted Laplacian (Meyer et al. 2002, eq. 8 without the area normalization), the
-// regularizer of the out-of-subspace corrective (paper section 4.3, eq. 4).
-//
+// regularizer of the out-of-subspace corrective (paper section 4.3, eq. 4):
 //   L_ij = 1/2 (cot alpha_ij + cot beta_ij)   for an edge ij, alpha/beta the angles opposite it
 //   L_ii = -sum_j L_ij
-//
-// The plain matrix, NOT divided by the mixed Voronoi area: it is symmetric, its rows sum to 0 and it is
-// negative semi-definite (it is minus the P1 finite-element stiffness matrix, x^T L x = -integral
-// |grad x|^2), so ||L dV||^2 is a well-posed quadratic regularizer with a symmetric normal matrix. Dividing
-// by the area would only re-weight the rows (and lose the symmetry).
-//
-// Obtuse triangles keep their negative cotangent: clamping it would break linear precision (L * a linear
-// field = 0 on a planar mesh) while the matrix stays semi-definite without it. Degenerate triangles
-// (area <= 1e-12 x the sum of squared edge lengths) contribute nothing.
+// Symmetric, rows summing to 0, negative semi-definite; obtuse triangles keep their negative cotangent,
+// degenerate ones contribute nothing. Dimensionless (cotangents of any mesh's units). Pure functions.
+// Errors: InputError on a bad index. Why no area and no clamping: docs/solve.md, "Step 2: the corrective".
 #pragma once
 
 #include <Eigen/Sparse>

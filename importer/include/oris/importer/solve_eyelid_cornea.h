@@ -1,15 +1,10 @@
-// Eyelids on the eye (paper 4.2, "Fitting 3D eyelid curves"): the lids slide on the eyeball, so each
-// lid vertex of the chosen occluding contour keeps its distance from the eye's centre
-// (RigDescription::eyes). Its 2D target (the same correspondence as the 2D lid constraints:
-// contour_correspondence with the candidates fixed to the given choices) is lifted along its camera
-// ray onto the sphere about the eye's centre through the vertex, giving a 3D target (eq. 2) that
-// projects onto the 2D target. On the true mesh the 3D targets are as exact as the 2D ones (a lid's
-// occluding contour is usually a loop in front of the margin that touches the eye, off the eye's own
-// sphere by up to 2 mm on ICT-FaceKit, which is why a single sphere for all targets does not fit).
-//
-// A ray that misses the vertex's sphere by at most `miss_tolerance` eye radii takes the sphere point
-// nearest to it (a lid traced just outside the sphere's outline, as at the canthi); a ray that misses by
-// more gives no constraint for that vertex.
+// Eyelids on the eye (paper 4.2, "Fitting 3D eyelid curves"): each lid vertex of the chosen occluding
+// contour keeps its distance from the eye's centre (RigDescription::eyes), so its 2D target (the 2D lid
+// correspondence) is lifted along its camera ray onto the sphere about the eye's centre through the
+// vertex: a 3D target (eq. 2) that projects onto the 2D one. A ray missing that sphere by at most
+// `miss_tolerance` eye radii takes the nearest sphere point, one missing by more gives no constraint.
+// Units: rig units, pixels. Pure functions. Errors: InputError naming `file` (an unknown camera).
+// Why a sphere per vertex: docs/solve.md, "Contours and lids".
 #pragma once
 
 #include <Eigen/Core>

@@ -1,16 +1,10 @@
 // Point constraints of the solver (paper section 4.1): a barycentric skin point x = sum_k b_k V[v_k]
-// pulled towards a 2D pixel through a camera (eq. 1) or towards a 3D rig-space point (eq. 2).
-//
-//   eq. 1 (pixel m, camera P, y = [x, 1]):  [m_x P_2.y - P_0.y,  m_y P_2.y - P_1.y]   2 rows
-//   eq. 2 (target p):                       x - p                                    3 rows
-//
-// Both are linear in V, hence in the blendshape weights: the rows of A w = b below. Each row of a
-// constraint is multiplied by sqrt(omega), so the energy is sum_c omega_c |c(V)|^2. Eq. 1 is the
-// algebraic residual: the pixel error times the point's depth w = P_2.y. To make the fit weigh pixels
-// alike at every depth, a 2D constraint's rows are also multiplied by `inverse_depth`, set to 1 / w of
-// the point on a reference mesh (the previous frame's, set_inverse_depths): still linear, and equal to
-// the pixel error wherever the depth is unchanged. inverse_depth = 1 is the paper's eq. 1 as written.
-// Markers and contours alike become this type (contours with omega = the contour weight).
+// pulled towards a pixel through a camera (eq. 1, 2 algebraic rows, times inverse_depth) or towards a
+// rig-space point (eq. 2, 3 rows), each row times sqrt(omega): linear in V, hence in the blendshape
+// weights (A w = b). Markers, contour points, bundles and lid points all become PointConstraint.
+// Units: pixels, rig units, inverse_depth in 1 / rig units. Plain functions of their arguments (safe to
+// call concurrently); errors are InputError naming the capture file, std::out_of_range for a vertex not
+// gathered. The rows and the depth scaling: docs/solve.md, "Point constraints and units".
 #pragma once
 
 #include <Eigen/Core>

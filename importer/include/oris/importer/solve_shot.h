@@ -1,24 +1,11 @@
-// The whole solve of a shot (paper section 4), frame by frame:
-//
-//   for each frame f, starting from the state frame f-1 left (weights, active set, its blendshape mesh
-//   V_prev, contour choices):
-//     0. a fit to the markers (and bundles) alone, V_0;
-//     1. contour correspondence (solve_contour_correspondence.h): each curve's candidate is the one with
-//        the most silhouette edges on V_prev (paper 4.2), its chain projected on V_0 for the arc-length
-//        correspondence -> 2D point constraints; with --contour-iterations N > 1 it is redone on this
-//        frame's fit N-1 times. Pixel rows are divided by their depth on V_0;
-//     2. step 1, eq. 3: the bounded blendshape fit to 2D markers and 2D curves (omega 1.0 each; bundles
-//        are off in step 1 by default, as in the paper), warm-started from frame f-1 -> w, V_blend;
-//     3. step 2, eq. 4: the corrective dV on V_blend: 2D markers (1.0), 2D lip curves (0.5), 3D lid
-//        curves cast onto the cornea (0.5), bundles (1.0) and the cotangent Laplacian (1.0), the fixed
-//        border held.
-//   A frame with nothing tracked (no marker, bundle or curve) carries frame f-1's result and is flagged.
-//
-// Step 2 depends only on its own frame's fit, so it runs on `threads` threads across frames while step
-// 1 runs in frame order; the results are bit-identical for every thread count. A frame depends on the
-// frames before it through the discrete candidate choice, step 1's warm start (which does not change
-// its unique minimizer), V_0's depths (a weak, fast-decaying effect) and --smooth: solving a chunk
-// after a pre-roll of a few frames reproduces the whole-shot run (without --smooth).
+// ShotSolver: the whole solve of a shot (paper section 4), frame by frame from the state the frame before
+// left: the marker fit V_0, contour correspondence (candidates chosen on the previous frame's mesh), step 1
+// (solve_blendshape_fit.h), lids on the cornea, step 2 (solve_corrective.h); an untracked frame carries
+// the one before. Units: rig units (#V x 3 meshes, #C x 3 correctives); residuals in pixels (2D) and mm
+// (3D). Threads: solve() runs step 1 in frame order on the calling thread and step 2 on options.threads
+// workers, bit-identical for any count; one solve() at a time per ShotSolver. Errors: InputError naming
+// the option, or the capture file and JSON path (frame). The frame loop, chunks and pre-roll:
+// docs/solve.md, "One frame" and "A shot".
 #pragma once
 
 #include <Eigen/Core>
@@ -40,10 +27,9 @@
 namespace oris {
 
 // Pixels per rig unit at the centre of `mesh`'s bounding box, the mean over the cameras (1 without
-// cameras). The solver expresses its 3D energies (bundles, lids on the cornea, the Laplacian) in pixels by
-// multiplying their weights by its square, so the weights mean the same for a rig in centimetres or in
-// metres and 3D terms weigh against the 2D ones as the paper's do (ICT-FaceKit in the default helmet
-// cameras: about 50 px per cm).
+// cameras). The solver multiplies the weights of its 3D energies (bundles, lids on the cornea, the
+// Laplacian) by its square, so they are in pixels^2 like the 2D ones (docs/solve.md, "Point constraints
+// and units").
 double image_scale(const std::vector<Camera>& cameras, const Vertices& mesh);
 
 // Energy weights of step 1 (eq. 3); 0 leaves a kind out.

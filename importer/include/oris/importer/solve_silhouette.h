@@ -1,13 +1,10 @@
-// Silhouette edges of a triangle mesh seen from a camera (paper 4.2): "an edge shared by a visible and
-// a hidden polygon". Visible / hidden here is front- / back-facing: a triangle (a, b, c), counter-
-// clockwise seen from outside, faces the camera centre C when (C - a) . ((b - a) x (c - a)) > 0. So a
-// silhouette edge is an edge of the mesh's occluding contour (its rim as seen from C); occlusion by
-// other parts of the face (a depth test) is not considered: the candidates are short edge loops of one
-// part (a lip, a lid) that no other part hides from a helmet camera.
+// Silhouette edges of a triangle mesh seen from a camera centre C (paper 4.2: "an edge shared by a
+// visible and a hidden polygon"): a mesh edge between a triangle that faces C and one that does not; a
+// counter-clockwise triangle (a, b, c) faces C when (C - a) . ((b - a) x (c - a)) > 0. No depth test
+// (docs/solve.md, "Contours and lids"). Units: rig units. Pure functions; indices are not checked.
 //
-//   SilhouetteTopology topo = silhouette_topology(rig.triangles);          // once per shot
-//   Eigen::Vector3d C = camera_centre(camera.projection)  // camera_projection.h;
-//   int n = count_silhouette_edges(topo, V, C, candidate.vertices);
+//   SilhouetteTopology topo = silhouette_topology(rig.triangles);  // once per shot
+//   int n = count_silhouette_edges(topo, V, camera_centre(camera.projection), candidate.vertices);
 #pragma once
 
 #include <Eigen/Core>
