@@ -1,16 +1,11 @@
-// Retargeting a performance clip onto a creature (issue 7, paper section 5.1): the actor node of a clip
-// (runtime/gltf clip.h) becomes a "creature" node of the same clip:
-//   - shapes: each actor target, by name, from the creature rig when it has a target of that name (an
-//     artist's edit wins; `oris rig creature` writes exactly the transferred shapes), else deformation-
-//     transferred onto the creature neutral (deformation_transfer.h);
-//   - weights: the actor's, copied (parallel rigs);
-//   - correctives, per frame i, with B_i = A0 + sum_k w_ik D_k the actor's blendshape pose and dV_i the
-//     actor's exact corrective (decoded):
-//       creature dV_i = transfer(B_i + dV_i) - transfer(B_i)   [+ the lip-sync deformer's dV, when on]
-//     with the one factored system (threads across frames), kept on the vertices where some frame's
-//     |dV| exceeds `corrective_vertex_threshold_m` (elsewhere it is below that everywhere: dropped).
-// The result's correctives are raw (frame_count x #C x 3 floats, metres): the caller compresses them
-// like the actor's (importer/cli/clip_corrective_encoding.h). Everything in metres.
+// Retargeting a performance clip onto a creature of the same topology (paper section 5.1): the clip's
+// actor node (runtime/gltf clip.h) becomes a "creature" node: shapes from the creature rig by name, else
+// deformation-transferred (deformation_transfer.h); the actor's weights copied; per frame i the corrective
+// transfer(B_i + dV_i) - transfer(B_i) (B_i the actor's blendshape pose, dV_i its exact corrective) plus
+// the lip-sync dV when on, kept on the vertices some frame moves by more than the threshold. Units:
+// metres; the result's correctives are raw (the caller compresses them, clip_corrective_encoding.h).
+// Threads: options.threads workers inside, the result independent of their number. Errors: InputError
+// naming the file at fault. docs/retarget.md, "Retargeting a clip".
 #pragma once
 
 #include <functional>

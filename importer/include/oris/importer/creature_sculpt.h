@@ -1,7 +1,7 @@
-// Test creatures resculpted from the actor's neutral (issue 7, `oris rig creature --preset wide-mouth`):
-// same vertices and triangles, a different shape, made by a smooth space warp so nothing folds.
-//
-// Rig space as both presets have it: +Y up, +Z forward, the mouth corners apart in x.
+// Test creatures resculpted from the actor's neutral (`oris rig creature --preset wide-mouth`): same
+// vertices and triangles, a different shape, made by a smooth space warp so nothing folds.
+// Rig space as both presets have it: +Y up, +Z forward, the mouth corners apart in x; rig units.
+// Deterministic, pure functions. Errors: InputError naming the description (no usable lip contours).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,22 +1,11 @@
 // Deformation transfer [Sumner and Popovic 2004] between rigs that share topology (paper section 5.1):
-// the actor's per-triangle deformation gradients, carried onto the creature's neutral.
-//
-// Source gradient of triangle j (Sumner-Popovic's fourth vertex: v4 = v1 + e1 x e2 / sqrt(|e1 x e2|)):
-//   S_j = [e1' e2' n'] [e1 e2 n]^-1             (3 x 3; edges and scaled normal of the actor pose / neutral)
-// Creature pose C (#V x 3) minimizes, over the triangles of the creature neutral C0,
-//   E(C) = sum_j area_j || T_j(C) - S_j P_j ||_F^2,   T_j(C) = E_j(C) pinv(E_j(C0))
-// where E_j is a triangle's 3 x 2 edge matrix and P_j = E_j(C0) pinv(E_j(C0)) the projector onto the
-// creature triangle's plane: the vertex formulation in which Sumner-Popovic's fourth vertex is eliminated
-// (Botsch, Sumner, Pauly and Gross 2006). Its normal equations, per coordinate,
-//   L x = sum_j area_j D_j S_j^T               (L = sum_j area_j D_j D_j^T: the cotangent Laplacian)
-// have a matrix that depends on the creature neutral only: it is factored once (sparse LDLT) and every
-// actor pose costs a right-hand side and a back-substitution (3 right-hand sides).
-//
-// Anchors make the system well posed: an anchor vertex is held at its creature-neutral position plus
-// the actor's displacement there (zero on a fixed border the shapes leave alone). Every connected
-// component without an anchor gets one (its smallest vertex index), and vertices that no usable
-// triangle reaches are anchors too, so any anchor list (even an empty one) gives a unique answer.
-// Retargeting the actor onto itself (C0 = A0) reproduces every actor pose exactly.
+// the actor's per-triangle deformation gradients carried onto the creature's neutral, in the vertex
+// formulation whose matrix (the creature neutral's cotangent Laplacian) is factored once, so each actor
+// pose costs 3 back-substitutions. Anchors (given, one per unanchored component, unreached vertices) hold
+// the actor's displacement, so any anchor list gives a unique answer. Units: rig units, #V x 3, the same
+// for both rigs. Threads: transfer() and transfer_delta() are const: any number at once. Errors:
+// InputError naming both files (topology) or the bad index. The energy: docs/retarget.md, "Deformation
+// transfer".
 #pragma once
 
 #include <Eigen/Core>

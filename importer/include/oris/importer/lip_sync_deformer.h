@@ -1,45 +1,11 @@
-// The lip-sync deformer (paper section 5.1, issue 7 item 3): when the creature's mouth is much wider than
-// the actor's, the transferred shapes open the creature's whole (wide) lip line the way the actor opens
-// his, so the opening is spread over the wrong stretch and the lips do not read. The deformer picks the
-// *talking portion* of the creature's inner-lip contours, maps the actor's lip corners to its end points
-// (arc-length correspondence in between, as in section 4.2), and solves the out-of-subspace Laplacian
-// problem of section 4.3 (CorrectiveSolver, solve_corrective.h) for an extra dV on top of the creature's
-// pose:
-//
-//   min_dV  w_L ||L dV||^2 + sum_talking omega_t |g_C(s) - t(s)|^2 + sum_sealed omega_s |g_C(s) - g_C0(s)|^2
-//
-//   t(s) = m(s) (|g_C0(s)| + |g_A(s')| - |g_A0(s')|)^+ / |m(s)|,   m(s) = g_C0(s) + g_A(s') - g_A0(s')
-//
-// (the creature's rest gap moved as the actor's moved, rescaled so the creature's lip distance grows by
-// exactly the actor's: |g_C| - |g_C0| = |g_A| - |g_A0| even where the two rest gaps differ)
-// with g(s) = U(s) - L(s) the upper-to-lower lip difference (3-vector, rig units) at contour parameter s
-// on a pose (U, L: the points at s on the inner-lip upper / lower chains), C the creature pose + dV, A the
-// actor pose, C0 / A0 the neutrals (the lips at rest are closed: the opening is the change from rest, so
-// the rest pose asks for no change); s' the actor parameter corresponding to creature parameter s. The
-// samples s are the creature's upper and lower chain vertices (each against the other chain's point at
-// its s), the corners the chains share left out (their gap is zero by construction).
-// Each term is one PointConstraint (3D, eq. 2) whose skin point combines an upper vertex with weight +1 and
-// the two lower vertices bracketing s with weights -(1 - t), -t (or a lower vertex with -1 and two upper
-// ones): linear in dV, so the solve stays the exact least-squares one, factored once per creature.
-// L is the cotangent Laplacian of the creature neutral on its "mouth" region (the description's regions,
-// else its corrective vertices, else all); the region's border and the description's fixed vertices are
-// held at dV = 0.
-//
-// The inner lip line: the lip_upper / lip_lower candidate pair find_mouth_corners() picks (creature_sculpt.h),
-// the same vertex chains on actor and creature (shared topology). s is chain_parameter() of each chain on
-// its own neutral (0 at the -x corner, 0.5 at the middle vertex, 1 at the +x corner; arc length per half).
-//
-// The talking portion, [s_start, s_end] on the creature (both chains): the part of the creature's upper inner-lip
-// chain around the middle whose distance from the creature's mouth centre along the corner-to-corner axis
-// stays within threshold x (half the actor's corner-to-corner distance) on the creature neutral:
-//   |(U_C0(s) - centre_C0) . axis_C0| <= threshold * actor_corner_distance / 2
-// so threshold is a ratio, 1 (the default) gives a talking portion about as wide as the actor's mouth, and a
-// threshold at or above the creature / actor mouth ratio gives the whole lip line (the deformer then only
-// re-imposes the actor's opening point for point). Per-frame overrides (LipEndPoints) replace the end points.
-// The correspondence: s in [s_start, 0.5] maps linearly to s' in [0, 0.5] and [0.5, s_end] to [0.5, 1] (s is
-// arc length per half, so this is arc-length correspondence with corner to end point and middle to middle).
-// The sealed stretch: s in [0, s_start) and (s_end, 1], constrained to the creature neutral's difference
-// (the lips at rest are closed), i.e. zero opening.
+// LipSyncDeformer: the paper's lip-sync deformer (section 5.1) for a creature whose mouth is wider than
+// the actor's: an extra out-of-subspace dV on top of the creature's pose that gives the talking portion
+// of its inner lip line the actor's lip opening and keeps the rest sealed (CorrectiveSolver on the mouth
+// region, factored once per creature). Units: rig units, #V x 3 (actor and creature alike); s is the
+// inner-lip chains' contour parameter (0 at the -X corner, 0.5 at the middle, 1 at the +X corner).
+// Threads: deform(), portion() and measure_lip_sync() are const: any number may run at once on one
+// deformer. Errors: InputError (a description without lip contours, sizes, options; the end-points
+// file and field). The energy, talking portion and correspondence: docs/retarget.md, "The lip-sync deformer".
 #pragma once
 
 #include <Eigen/Core>
@@ -62,7 +28,7 @@ struct LipSyncOptions {
 };
 
 // End points of the talking portion for frames [frame, last_frame] (overrides the threshold there).
-// s_start < 0.5 < s_end, contour parameters on the creature's inner-lip chains (see above).
+// s_start < 0.5 < s_end, contour parameters on the creature's inner-lip chains.
 struct LipEndPoints {
   int frame = 0;
   int last_frame = 0;    // >= frame; the JSON's "last_frame", default = frame
