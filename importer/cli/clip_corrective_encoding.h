@@ -1,7 +1,8 @@
-// How `oris solve` stores a shot's correctives in the performance clip (issue 5): the exact stream
-// ("pca_residual", corrective_encoder.h) or raw float32 deltas, plus, unless turned off, the portable
-// morph targets any glTF viewer plays. Fills clip.correctives and clip.portable and returns what was
-// measured, for the solve report.
+// How `oris solve` and `oris retarget` store a shot's correctives in the performance clip: the exact
+// stream ("pca_residual", corrective_encoder.h) or raw float32 deltas, plus, unless turned off, the
+// portable morph targets any glTF viewer plays. Fills the clip's correctives and portable targets and
+// returns what the encode measured, for the solve report. Units: metres in, mm and bytes out.
+// Errors: std::invalid_argument on bad options (the caller checks them first).
 #pragma once
 
 #include <cstddef>

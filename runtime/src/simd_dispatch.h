@@ -1,21 +1,17 @@
 // Run-time choice between an AVX-512, an AVX2 + FMA and the baseline (SSE2 on x86-64) build of a hot
-// loop, standard C++ plus GCC/Clang attributes; private to the runtime's sources.
-//
+// loop, standard C++ plus GCC/Clang attributes; private to the runtime's sources. The loops are
+// element-wise and the AVX2 and AVX-512 builds contract the same expressions into FMAs, so they give the
+// same bits (only the lane count differs); the FMA builds can differ from the baseline build in the last
+// bit. The choice depends only on the CPU (checked once, thread-safe), so every thread of a process
+// computes the same bits and one loop never mixes builds within a process.
+#pragma once
+
 //   ORIS_TARGET_AVX512    on a function definition: compile it for AVX-512 (F, BW, VL, DQ) + FMA
 //   ORIS_TARGET_AVX2_FMA  on a function definition: compile it for AVX2 + FMA (empty where unsupported)
 //   ORIS_ALWAYS_INLINE    on the shared loop body, so each caller compiles it for its own target
 //   ORIS_NOINLINE         on the two builds, so neither is folded into a caller of the other target
-//   oris::runtime::detail::cpu_has_avx2_fma()  true when the running CPU has AVX2 and FMA (false where
-//                                              ORIS_TARGET_AVX2_FMA is empty)
-//   oris::runtime::detail::cpu_has_avx512()    true when it also has AVX-512 F, BW, VL and DQ
-//
-// The loops are element-wise (no reductions across lanes) and the AVX2 and AVX-512 builds contract
-// the same expressions into FMAs, so they give the same bits; only the lane count differs.
-//
-// The choice depends only on the CPU, so every thread of a process computes the same bits. The AVX2
-// build contracts a * b + c into one FMA (one rounding), so its results can differ from the baseline
-// build's in the last bit; within one process they never mix for one loop.
-#pragma once
+//   cpu_has_avx2_fma()    true when the running CPU has AVX2 and FMA (false where ORIS_TARGET_AVX2_FMA is empty)
+//   cpu_has_avx512()      true when it also has AVX-512 F, BW, VL and DQ
 
 #if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__)) && \
     !defined(ORIS_NO_SIMD_DISPATCH)

@@ -1,8 +1,18 @@
-// The exact corrective stream of a performance clip: per-frame corrective deltas compressed with a
-// per-shot PCA basis plus a sparse residual whose rounding bounds every vertex's error (codec
-// "pca_residual" of the clip's ORIS_corrective_deltas extension). This is the runtime's decoder:
-// standard library only, no allocation after parse, safe on corrupt or hostile bytes.
-//
+// The exact corrective stream of a performance clip (codec "pca_residual" of the clip's
+// ORIS_corrective_deltas extension): per-frame corrective deltas as a per-shot PCA basis plus a sparse
+// residual whose rounding bounds every vertex's error. This is the runtime's decoder: standard library
+// only, no allocation after parse(), safe on corrupt or hostile bytes (parse() validates everything and
+// returns false naming the field). Units: metres; C x 3 floats a frame. Threads: a parsed stream is
+// read-only: any number of threads may decode frames at once. The byte layout is below, by the class.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace oris {
+
 // Byte layout, version 1, little-endian, sections packed in this order with no padding:
 //   header (32 bytes)
 //     char[4]  magic          "ORCS"
@@ -31,15 +41,6 @@
 // + residual, j over 3C floats (vertex i's x y z at 3i .. 3i+2), in float32 arithmetic.
 // Valid frames stay far inside float32: max_j |mean[j]| + sum_k |coefficients[f][k] * column_scale[k]| * 2^15
 // (int16 column) or 2^7 (int8) + max |q| * grid_step_m must be <= 1e30 m, so decoding never overflows.
-#pragma once
-
-#include <cstddef>
-#include <cstdint>
-#include <string>
-#include <vector>
-
-namespace oris {
-
 class CorrectiveStream {
  public:
   static constexpr uint32_t kVersion = 1;

@@ -1,30 +1,11 @@
-/* The oris C API: load a performance clip (.glb), read what it holds, and play one of its nodes into
- * the caller's vertex buffers. C99 (compiles with -std=c99 -pedantic), a thin layer over the C++
- * runtime (oris_runtime, oris_runtime_gltf); no C++ exception crosses it.
- *
- * Conventions:
- *  - Every function that can fail returns an oris_status; ORIS_OK (0) is success. On failure nothing
- *    the function writes through its pointers has been changed, and oris_last_error() says what went
- *    wrong in one line (the file and field for a bad clip).
- *  - oris_last_error() is per thread: the message of the last failed oris_ call on the calling thread,
- *    "" after a successful one. It stays valid until the next oris_ call on that thread.
- *  - Memory: the caller owns every output buffer and passes its capacity; the library never returns
- *    memory the caller must free except the two handles, released with oris_clip_destroy and
- *    oris_player_destroy (both accept NULL). Strings returned as const char* (version, status names,
- *    the last error) belong to the library.
- *  - Names are copied out NUL-terminated: oris_clip_get_node_name(clip, i, NULL, 0, &length) returns
- *    ORIS_OK with the length (without the NUL) so the caller can size the buffer; a buffer shorter
- *    than length + 1 gives ORIS_ERROR_BUFFER_TOO_SMALL (and still sets *out_length, the one output
- *    a failure writes).
- *  - Overrides are set through the structured calls below (one override at a time); the overrides
- *    JSON file (spec/formats.md) is read by the importer, not by this library.
- *  - Vertex buffers: #V elements of 3 floats (x y z), element i at byte i x byte_stride from the
- *    start (0 means tightly packed: 12). The base must be float-aligned and the stride a multiple of
- *    4, at least 12. capacity_bytes is the size of the buffer: at least (#V - 1) x stride + 12.
- *  - Units: metres, seconds; frames are capture frame numbers.
- *  - Threads: a clip is immutable and may be shared by any number of players on any threads; a player
- *    is used by one thread at a time. A player keeps its clip alive: destroying the clip handle while
- *    players exist is allowed.
+/* The oris C API (C99, compiles with -std=c99 -pedantic): load a performance clip (.glb), read what it
+ * holds, and play one of its nodes into the caller's vertex buffers; a thin layer over the C++ runtime
+ * (oris_runtime, oris_runtime_gltf). Units: metres, seconds; frames are capture frame numbers.
+ * Errors: a function that can fail returns an oris_status (ORIS_OK, 0), changes nothing through its
+ * pointers on failure and sets the calling thread's oris_last_error(); no C++ exception crosses it.
+ * Threads: a clip is immutable and may be shared by any number of players on any threads; a player is
+ * used by one thread at a time. Memory: the caller owns every buffer it passes; the two handles are
+ * released with their _destroy calls. Details: the conventions below.
  */
 #ifndef ORIS_ORIS_H
 #define ORIS_ORIS_H
@@ -56,6 +37,25 @@ const char* oris_version(void);
 const char* oris_status_name(oris_status status);
 /* The calling thread's last error message ("" when the last call succeeded). Never NULL. */
 const char* oris_last_error(void);
+
+/* Conventions:
+ *  - oris_last_error() is per thread: the message of the last failed oris_ call on the calling thread
+ *    (the file and field for a bad clip), "" after a successful one. It stays valid until the next oris_
+ *    call on that thread.
+ *  - Memory: the library never returns memory the caller must free except the two handles, released
+ *    with oris_clip_destroy and oris_player_destroy (both accept NULL). Strings returned as const char*
+ *    (version, status names, the last error) belong to the library. A player keeps its clip alive:
+ *    destroying the clip handle while players exist is allowed.
+ *  - Names are copied out NUL-terminated: oris_clip_get_node_name(clip, i, NULL, 0, &length) returns
+ *    ORIS_OK with the length (without the NUL) so the caller can size the buffer; a buffer shorter
+ *    than length + 1 gives ORIS_ERROR_BUFFER_TOO_SMALL (and still sets *out_length, the one output
+ *    a failure writes).
+ *  - Overrides are set through the structured calls below (one override at a time); the overrides
+ *    JSON file (spec/formats.md) is read by the importer, not by this library.
+ *  - Vertex buffers: #V elements of 3 floats (x y z), element i at byte i x byte_stride from the
+ *    start (0 means tightly packed: 12). The base must be float-aligned and the stride a multiple of
+ *    4, at least 12. capacity_bytes is the size of the buffer: at least (#V - 1) x stride + 12.
+ */
 
 /* ---- clips ---------------------------------------------------------------------------------- */
 

@@ -1,22 +1,11 @@
-// Compressing a shot's per-frame corrective deltas for the performance clip (issue 5), two ways:
-//   - exact: the "pca_residual" stream the runtime decodes (sdk/include/oris/corrective_stream.h): a
-//     per-shot mean and rank-R PCA basis (int16 for the leading columns, int8 where that moves no
-//     component by more than int8_budget_mm), float32 coefficients per frame, and each frame's residual
-//     rounded to a grid fine enough that every vertex's Euclidean error is <= tolerance_mm;
-//   - portable: extra glTF morph targets any viewer plays without knowing an extension: one offset
-//     target at weight 1 and P basis targets whose weights stay in [0, 1] (the PCA coefficients remapped:
-//     target_k = (hi_k - lo_k) b_k, weight_k = (c_k - lo_k) / (hi_k - lo_k), the lo_k b_k folded into the
-//     offset), on the vertices whose corrective ever exceeds portable_vertex_threshold x the portable
-//     tolerance (elsewhere the targets are zero, so sparse in the file, and the error is the corrective
-//     itself, below the tolerance); P is the smallest rank whose max error over every
-//     frame and vertex is <= portable_tolerance_mm, up to max_portable_rank.
-// Both are measured against the input at encode time; the numbers go to the clip's extras and the
-// solve report. Uses Eigen (the shot's Gram matrix and its eigen-decomposition).
-//
-// The frames are read a chunk at a time from a CorrectiveFrames source (corrective_frames.h), several
-// passes over the shot, so memory holds the basis, the per-frame coefficients and weights and the stream,
-// not the frames: a spilled long shot encodes in memory bounded by the rig (the basis takes at most
-// kMaxBasisFrames = 1,024 evenly spaced frames). The bytes are the same for either source.
+// Compressing a shot's per-frame corrective deltas for the performance clip, two ways: the exact
+// "pca_residual" stream the runtime decodes (sdk/include/oris/corrective_stream.h: a per-shot PCA basis
+// plus a residual rounded so every vertex is within tolerance_mm), and portable extra glTF morph targets
+// any viewer plays (1 + P targets, weights in [0, 1], within portable_tolerance_mm). Both errors are
+// measured at encode time. Frames are read a chunk at a time from a CorrectiveFrames source, so memory
+// is bounded by the rig; the bytes do not depend on the source or on options.threads. Units: metres in,
+// mm for tolerances and errors. Errors: std::invalid_argument, std::runtime_error (below). The method:
+// docs/architecture.md, "The performance clip and its correctives".
 #pragma once
 
 #include <cstdint>

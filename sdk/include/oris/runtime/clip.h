@@ -1,13 +1,11 @@
-// The runtime's clip: immutable playback data shared by any number of players (std::shared_ptr<const
-// Clip>). A clip has one or more nodes ("actor", "creature"); each node is a triangle mesh with its
-// rig's blendshapes as sparse morph targets, the weight track that drives them (a glTF 2.0 animation
-// sampler) and, optionally, the clip's exact per-frame correctives on a fixed vertex set. The portable
-// corrective morph targets of a clip .glb (runtime/gltf clip.h) are NOT part of a node: the exact
-// correctives replace them.
-//
-// Time: sample i (0 <= i < frame_count) is at time (start_frame + i - time_origin_frame) / fps seconds,
-// capture frame start_frame + i. The weight track keeps its own key times (any glTF sampler); the
-// correctives are per sample. Everything is in metres. C++17, standard library only.
+// The runtime's clip: immutable playback data (Clip::create validates it) shared by any number of
+// players on any threads (std::shared_ptr<const Clip>). Each node ("actor", "creature") is a triangle
+// mesh with its rig's blendshapes as sparse morph targets, the glTF 2.0 weight track that drives them and,
+// optionally, exact per-frame correctives on a fixed vertex set (the clip .glb's portable corrective
+// targets are not part of a node: the exact correctives replace them). Time: sample i is at
+// (start_frame + i - time_origin_frame) / fps seconds, capture frame start_frame + i; the weight track keeps
+// its own key times. Units: metres, seconds. Errors: create() returns null and names the node and field.
+// C++17, standard library only.
 #pragma once
 
 #include <cstddef>
@@ -91,8 +89,8 @@ struct NodeLayout {
   // a position.
   //
   // The smallest entries at each vertex are left out while their largest |components| add up to at
-  // most kLeftOutBudgetM (1 um; on ICT-FaceKit that is 22% of the entries, mostly 10-100 nm tails), so
-  // a vertex is within max |w| x 1 um of the dense sum, plus the per-target bounds above.
+  // most kLeftOutBudgetM (1 um), so a vertex is within max |w| x 1 um of the dense sum, plus the
+  // per-target bounds above.
   //
   // Runs never cross a tile of kTileVertices vertices (12 KB of positions: they stay in L1), and are
   // stored tile by tile (tile i: runs [tile_run_offsets[i], tile_run_offsets[i + 1]), targets in

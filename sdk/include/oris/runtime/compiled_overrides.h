@@ -1,20 +1,11 @@
 // Animator overrides (oris/overrides.h) compiled against one node of a clip into the flat list the
-// ApplyOverridesJob applies: target names resolved to indices, the layers that do not apply to the
-// node dropped, the rest flattened in order (layer by layer, each layer's overrides in order), so each
-// override acts on the weight left by the ones before it:
+// ApplyOverridesJob applies: target names resolved to indices, the layers that do not apply to the node
+// dropped, the rest flattened in order (layer by layer), so each override acts on the weight left by
+// the ones before it:
 //   replace  w' = lerp(w, value, a)     add   w' = w + a * value
 //   multiply w' = lerp(w, w * value, a) mute  w' = lerp(w, 0, a)     a = amount x ramp(frame)
-//
-// The fade ramp, at the capture frame f (fractional between samples), for frames [f0, f1] (inclusive;
-// absent: the clip's first and last frame) and fade [in, out] (frames, >= 0):
-//   ramp(f) = clamp(min((f - (f0 - 1)) / (in + 1), ((f1 + 1) - f) / (out + 1)), 0, 1)
-// so on whole frames it is 0 outside [f0, f1], (j + 1) / (in + 1) on the j-th frame of the fade in
-// (j = 0 .. in - 1), 1 from f0 + in to f1 - out, and (j + 1) / (out + 1) on the j-th frame before f1
-// going out: `in` frames with a partial override, then the full one. Between frames it is linear (a
-// clip baked with the override and played with LINEAR weights ramps the same way), so an override
-// with no fade still eases over the one frame interval around its ends at fractional times. With no
-// frames and no fade an override applies at `amount` everywhere.
-// C++17, standard library only.
+// Frames are capture frames. Errors: compile_overrides returns false naming the layer and field.
+// Compiled overrides are read-only: any number of jobs may share them. C++17, standard library only.
 #pragma once
 
 #include <cstdint>
@@ -41,7 +32,14 @@ struct CompiledOverrides {
   size_t target_count = 0;                  // #T of the node compiled against
 };
 
-// ramp(f) above (1 when !o.ramped).
+// The fade ramp at the capture frame f (fractional between samples), for frames [f0, f1] (inclusive;
+// absent: the clip's first and last frame) and fade [in, out] (frames, >= 0); 1 when !o.ramped (no
+// frames and no fade: the override applies at `amount` everywhere):
+//   ramp(f) = clamp(min((f - (f0 - 1)) / (in + 1), ((f1 + 1) - f) / (out + 1)), 0, 1)
+// On whole frames: 0 outside [f0, f1], (j + 1) / (in + 1) on the j-th frame of the fade in (j = 0 ..
+// in - 1), 1 from f0 + in to f1 - out, (j + 1) / (out + 1) on the j-th frame before f1 going out.
+// Between frames it is linear (as a clip baked with the override and played with LINEAR weights), so an
+// override with no fade still eases over the one-frame interval around its ends at fractional times.
 double override_ramp(const CompiledOverride& o, double frame);
 
 // Compiles `overrides` for the node called `node_name`: layers whose node is empty or `node_name`

@@ -1,12 +1,9 @@
-// Decoding a node's exact correctives (#C x 3 deltas, metres) at a sample position.
-//
-// Between two samples the job blends the two neighbouring frames linearly,
-//   c = (1 - a) d_k + a d_{k+1},  k = floor(sample), a = sample - k,
-// because the clip's weights are LINEAR between the same samples: the corrective follows the weights,
-// and a game drawing faster than the clip's fps sees no step at each sample. On a whole sample (a = 0)
-// only d_k is decoded, so a whole-frame request costs one decode and a fractional one two (the Player
-// keeps the last two decoded frames, so steady playback decodes about one frame per clip frame).
-// No allocation; safe to run concurrently on one clip with separate outputs.
+// Decoding a node's exact correctives (#C x 3 deltas, metres) at a sample position. Between two samples
+// the job blends the two neighbouring frames linearly, c = (1 - a) d_k + a d_{k+1} (k = floor(sample),
+// a = sample - k), as the clip's LINEAR weights do between the same samples, so a game drawing faster
+// than the clip's fps sees no step at each sample; a whole sample (a = 0) decodes d_k alone. No
+// allocation; safe to run concurrently on one clip with separate outputs. Errors: Run() and
+// decode_corrective_frame() return false.
 #pragma once
 
 #include "oris/runtime/clip.h"

@@ -1,23 +1,9 @@
-// The GPU path's data for one clip node: what a GL 3.3 vertex shader (gpu_morph_shaders.h) needs to
-// morph the node's mesh and recompute its normals on the GPU, built once from a ClipNode, plus the
-// per-frame list of the targets that move anything (the active targets), filled without allocating.
-//
-// Layout (every array is what gets uploaded, as is; GL 3.3 buffer textures have no 3-component
-// formats, so vec3 data is R32F / R32I with 3 texels per element):
-//   deltas            #T x #V x 3 float32, target-major: the delta of target k at vertex v is floats
-//                     3 (k #V + v) .. + 2 (metres; zero where the target leaves v alone). A buffer
-//                     texture R32F: 12 bytes per target per vertex, 3 #T #V texels (the shader reads
-//                     only the active targets' rows).
-//   corrective_slots  #V int32: the vertex's row in the node's #C corrective vertices, -1 when the
-//                     corrective never moves it (a vertex attribute; 4 bytes per vertex).
-//   ring_ranges       #V x 2 int32: first, count into ring_triangles (a vertex attribute; 8 bytes per vertex).
-//   ring_triangles    sum of ring counts int32 (= 3 #F): the triangles around each vertex in increasing
-//                     order (a buffer texture R32I).
-//   triangles         #F x 3 uint32, the node's triangles (a buffer texture R32UI for the normals pass,
-//                     and the element buffer of the draw).
-// Per frame: the active targets (8 bytes each: index, weight; a buffer texture RG32UI, the weight's
-// bits as uint) and the corrective (#C x 3 float32, already blended and scaled; a buffer texture R32F).
-// C++17, standard library only.
+// The GPU path's data for one clip node: the arrays a GL 3.3 vertex shader (gpu_morph_shaders.h) needs
+// to morph the node's mesh and recompute its normals, built once from a ClipNode and uploaded as they are
+// (vec3 data as R32F / R32I / R32UI buffer textures, 3 texels per element: GL 3.3 has no 3-component
+// formats), plus the per-frame list of the targets that move anything, filled without allocating.
+// Units: metres. Threads: a layout is read-only once built; both functions keep no state (safe
+// concurrently). C++17, standard library only. Buffers, bindings and sizes: docs/render.md, "The GPU layout".
 #pragma once
 
 #include <cstddef>
@@ -29,7 +15,8 @@
 
 namespace oris::runtime {
 
-// One target the shader adds: positions += weight x deltas[target].
+// One target the shader adds: positions += weight x deltas[target]. 8 bytes, uploaded as a buffer
+// texture RG32UI (the weight's bits as uint).
 struct GpuActiveTarget {
   uint32_t target = 0;  // index into the node's targets
   float weight = 0;     // after overrides
@@ -42,10 +29,11 @@ constexpr float kGpuActiveWeightEpsilon = 1e-7f;
 struct GpuMorphLayout {
   size_t vertex_count = 0, target_count = 0, triangle_count = 0, corrective_vertex_count = 0;
   std::vector<float> neutral;            // #V x 3, metres (the pass-1 vertex attribute)
-  std::vector<float> deltas;             // #T x #V x 3, metres, target-major
-  std::vector<int32_t> corrective_slots; // #V, -1: no corrective
-  std::vector<int32_t> ring_ranges;      // #V x 2: first, count
-  std::vector<int32_t> ring_triangles;   // 3 #F triangle indices
+  std::vector<float> deltas;             // #T x #V x 3, metres, target-major: target k at vertex v is
+                                         // floats 3 (k #V + v) .. + 2 (zero where k leaves v alone)
+  std::vector<int32_t> corrective_slots; // #V: the row among the #C corrective vertices, -1: no corrective
+  std::vector<int32_t> ring_ranges;      // #V x 2: first, count into ring_triangles
+  std::vector<int32_t> ring_triangles;   // 3 #F triangle indices: each vertex's triangles, increasing
   std::vector<uint32_t> triangles;       // #F x 3
 
   // Bytes the static buffers take on the GPU (everything above).

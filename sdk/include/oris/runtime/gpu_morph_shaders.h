@@ -1,20 +1,10 @@
-// The reference GLSL 3.30 shaders of the GPU path, for the buffers of gpu_morph_layout.h. An engine
-// can use them as they are or paste their loops into its own shaders.
-//
-//   pass 1 (kGpuMorphPositionsVertexShader, rasterizer discard, transform feedback of
-//           `morphed_position` into a #V x 3 float buffer, glDrawArrays(GL_POINTS, 0, #V)):
-//           p = neutral + sum over the active targets of weight x delta + the corrective (its slot's
-//           row of the per-frame corrective buffer; nothing where the slot is -1);
-//   pass 2 (kGpuMorphNormalsVertexShader, the same way into a #V x 3 normal buffer): per vertex the
-//           sum over its one-ring triangles (p0, p1, p2) of (p1 - p0) x (p2 - p0) from pass 1's
-//           positions, normalized; (0, 0, 1) where the sum is zero: EvaluateNormalsJob's normals;
-//   draw   (kGpuMorphDrawVertexShader + kGpuMorphDrawFragmentShader): the two buffers as vertex
-//           attributes, the node's triangles as the element buffer, lit by two directional lights
-//           (diffuse, both faces) and an ambient term, or one flat colour (`lit` 0: wireframe lines).
-//
-// Bindings (set by the application): samplers are buffer textures; R32F vec3 data is read 3 texels per
-// element because GL 3.3 buffer textures have no 3-component formats.
-// C++17, standard library only (the sources are plain string constants).
+// The reference GLSL 3.30 shaders of the GPU path, for the buffers of gpu_morph_layout.h; an engine can
+// use them as they are or paste their loops into its own shaders. Pass 1 morphs the positions and pass 2
+// recomputes the normals (EvaluateNormalsJob's), both by transform feedback into #V x 3 float buffers
+// (rasterizer discard, glDrawArrays(GL_POINTS, 0, #V)); the draw shaders light the result with two
+// directional lights and ambient, or one flat colour (`lit` 0). Units: metres. Each shader's attributes
+// and uniforms are listed above it; samplers are buffer textures, set by the application. C++17,
+// standard library only (plain string constants). The passes: docs/render.md, "The shaders".
 #pragma once
 
 namespace oris::runtime {

@@ -1,7 +1,8 @@
 // A player: one instance of a shared clip on one of its nodes (actor or creature), with its overrides
 // and all the scratch a frame needs, allocated once at construction. evaluate() runs the jobs
 // (sample weights, apply overrides, decode correctives, positions, normals) and allocates nothing.
-// A player is not thread-safe; give each thread its own (any number may share one clip).
+// A player is not thread-safe; give each thread its own (any number may share one clip). Units: metres,
+// seconds. Errors: evaluate() and set_overrides() return false; the constructor throws on a bad node.
 // C++17, standard library only.
 #pragma once
 

@@ -1,30 +1,10 @@
 // The performance clip: one .glb holding one or more animated mesh nodes ("actor", and "creature" once
 // `oris retarget` has run), each with its blendshapes as morph targets, its solved weights in the one
-// glTF animation "performance", and its per-frame correctives (spec: issue 5's layout; issue 7 added
-// the further nodes). Every node shares the clip's timing (fps, frames).
-//
-// Layout written by encode_clip_glb, for node k (k = 0 the actor, then Clip::more_nodes in order):
-//   - nodes[k] named node_name with mesh meshes[k] of the same name: the neutral POSITION, NORMAL and
-//     indices, one float POSITION morph target per rig shape, mesh.extras.targetNames,
-//     mesh.extras.oris_unit_m = 1; every node is in scenes[0];
-//   - animation "performance": channel k, path "weights" on node k, with sampler k (LINEAR); every
-//     sampler shares one input accessor of times (start_frame + i - time_origin_frame) / fps seconds;
-//     sampler k's output is frame_count x #targets(k) floats;
-//   - the portable correctives (when present): 1 + P more float POSITION morph targets after the rig's
-//     shapes, named "oris_corrective_offset", "oris_corrective_000", ...; their weights follow the
-//     shapes' in the same sampler output (the offset's is always 1, the others in [0, 1]), so any glTF
-//     viewer plays the corrected performance; described by {"first_target": #shapes, "targets": 1 + P,
-//     "max_error_mm"} in extras.oris_clip.portable_correctives for nodes[0] (the one-node layout of
-//     issue 5, unchanged) and in meshes[k].extras.oris_portable_correctives for k >= 1;
-//   - the exact correctives in the vendor extension ORIS_corrective_deltas on the node (listed in
-//     extensionsUsed, never in extensionsRequired): {"version": 1, "codec": "raw" | "pca_residual",
-//     "vertices": accessor (uint32 SCALAR, increasing), and for "raw" "deltas": accessor (float VEC3,
-//     frame_count x #vertices, frame-major), for "pca_residual" "stream": bufferView (the bytes of
-//     sdk/include/oris/corrective_stream.h), "tolerance_mm", "max_error_mm"};
-//   - root extras.oris_clip: {"version", "fps", "time_origin_frame", "start_frame", "frame_count",
-//     "unit_m": 1, "provenance": <provenance_json>, "portable_correctives"?}.
-// A one-node clip is byte for byte what issue 5 wrote.
-// Everything is in metres. Standard library only in this header.
+// glTF animation "performance", and its per-frame correctives (exact in the ORIS_corrective_deltas
+// extension, portable as extra morph targets). Every node shares the clip's timing (fps, frames).
+// Units: metres, seconds. Errors: GltfError naming the file and field. Pure functions; a
+// ClipCorrectiveDecoder's decode() is const and may run on several threads at once. Standard library
+// only in this header. The layout is the contract of encode_clip_glb (below); docs/solve.md, "Outputs".
 #pragma once
 
 #include <cstdint>
@@ -86,7 +66,29 @@ struct Clip : ClipNode {
   }
 };
 
-// The clip as .glb bytes. Throws GltfError (file "clip") when it is inconsistent: sizes, fps <= 0,
+// The clip as .glb bytes, laid out for node k (k = 0 the actor, then Clip::more_nodes in order):
+//   - nodes[k] named node_name with mesh meshes[k] of the same name: the neutral POSITION, NORMAL and
+//     indices, one float POSITION morph target per rig shape, mesh.extras.targetNames,
+//     mesh.extras.oris_unit_m = 1; every node is in scenes[0];
+//   - animation "performance": channel k, path "weights" on node k, with sampler k (LINEAR); every
+//     sampler shares one input accessor of times (start_frame + i - time_origin_frame) / fps seconds;
+//     sampler k's output is frame_count x #targets(k) floats;
+//   - the portable correctives (when present): 1 + P more float POSITION morph targets after the rig's
+//     shapes, named "oris_corrective_offset", "oris_corrective_000", ...; their weights follow the
+//     shapes' in the same sampler output (the offset's is always 1, the others in [0, 1]), so any glTF
+//     viewer plays the corrected performance; described by {"first_target": #shapes, "targets": 1 + P,
+//     "max_error_mm"} in extras.oris_clip.portable_correctives for nodes[0] and in
+//     meshes[k].extras.oris_portable_correctives for k >= 1;
+//   - the exact correctives in the vendor extension ORIS_corrective_deltas on the node (listed in
+//     extensionsUsed, never in extensionsRequired): {"version": 1, "codec": "raw" | "pca_residual",
+//     "vertices": accessor (uint32 SCALAR, increasing), and for "raw" "deltas": accessor (float VEC3,
+//     frame_count x #vertices, frame-major), for "pca_residual" "stream": bufferView (the bytes of
+//     sdk/include/oris/corrective_stream.h), "tolerance_mm", "max_error_mm"};
+//   - root extras.oris_clip: {"version", "fps", "time_origin_frame", "start_frame", "frame_count",
+//     "unit_m": 1, "provenance": <provenance_json>, "portable_correctives"?}.
+// Node 0 is written first (its mesh, the shared times, its weights, its correctives; then each further
+// node's), so a one-node clip holds exactly the k = 0 parts.
+// Throws GltfError (file "clip") when the clip is inconsistent: sizes, fps <= 0,
 // frame_count < 1, corrective vertices not increasing or >= #V, a non-finite value, provenance_json not
 // a JSON object, no morph target, start_frame < time_origin_frame (glTF animation times are >= 0), an
 // empty or repeated node name. Mesh errors name the field "mesh.<field>" ("mesh.indices",

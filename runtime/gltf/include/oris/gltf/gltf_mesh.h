@@ -1,16 +1,11 @@
-// Reading one mesh with morph targets out of a glTF 2.0 file (.glb or .gltf) and writing a rig .glb.
-//
-// The reader decodes what a blendshape rig needs: the base POSITION, the triangle indices and every
-// morph target's POSITION deltas, from dense or sparse accessors (sparse on a bufferView or on zeros),
-// with any byteStride, FLOAT or KHR_mesh_quantization integer components (normalized or not, per the
-// glTF spec), uint8/16/32 or absent indices, and several primitives concatenated. Every index and byte
-// range is checked against what the file really holds, so a malformed or hostile file gives an error,
-// never a read past a buffer.
-//
-// Errors are thrown as GltfError (a std::runtime_error) naming the file, the glTF field
-// (`meshes[0].primitives[0].targets[3].POSITION`) and what was expected. Nothing else escapes: a
-// failure inside tinygltf is reported as a GltfError too. The importer converts it to InputError.
-// Standard library only in this header (no Eigen, no JSON).
+// Reading one mesh with morph targets out of a glTF 2.0 file (.glb or .gltf) and writing a rig .glb:
+// the base POSITION, the triangle indices and every morph target's POSITION deltas, from dense or sparse
+// accessors, any byteStride, FLOAT or KHR_mesh_quantization components, uint8/16/32 or absent indices,
+// several primitives concatenated. Units: the mesh's own (mesh.extras.oris_unit_m metres each when set).
+// Every index and byte range is checked against the file, so a malformed or hostile file gives a
+// GltfError (file, glTF field such as `meshes[0].primitives[0].targets[3].POSITION`, what was expected),
+// never a read past a buffer; nothing else escapes (tinygltf's failures too). Pure functions. Standard
+// library only in this header.
 #pragma once
 
 #include <cstdint>

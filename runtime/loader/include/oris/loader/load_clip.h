@@ -1,11 +1,9 @@
 // oris_runtime_gltf: a performance clip .glb (runtime/gltf/include/oris/gltf/clip.h) loaded into the
-// runtime's immutable playback data (sdk/include/oris/runtime/clip.h). Every node of the clip that the
-// animation "performance" drives ("actor", and "creature" when `oris retarget` wrote one) becomes a
-// runtime node: its neutral, triangles, the rig's shapes as sparse morph targets, its weight track
-// (STEP, LINEAR or CUBICSPLINE) and its exact correctives (codec "pca_residual" or "raw"); the
-// portable corrective targets are left out (the exact stream replaces them).
-//
-// Bad or hostile bytes never crash: every error is a std::runtime_error (oris::gltf::GltfError)
+// runtime's immutable playback data (sdk/include/oris/runtime/clip.h): every node the animation
+// "performance" drives becomes a runtime node (neutral, triangles, the rig's shapes as sparse morph
+// targets, its weight track, its exact correctives); the portable corrective targets are left out.
+// Units: metres, seconds. Threads: safe to call concurrently; the clip is immutable and shareable.
+// Errors: bad or hostile bytes never crash: every error is a std::runtime_error (oris::gltf::GltfError)
 // whose message names the file and the glTF field.
 #pragma once
 
