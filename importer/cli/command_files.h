@@ -1,14 +1,11 @@
 // CommandFiles: what one `oris` subcommand reads and writes, checked before any work and committed
-// together at the end (spec/cli.md: a failed or interrupted run leaves no partial output).
-//   check():  bad usage (UsageError, exit 2) when an output is one of the inputs or another output
-//             (the same file after following links, hard links included, or the same new path);
-//             bad input (InputError naming the path, exit 1) when an output's folder is missing, not a
-//             folder or not writable, or the output exists and is not a regular file.
-//             An output folder (the command writes files into it) may be new: check() creates it once
-//             everything else passed, and it is removed again (if still empty) when the run fails.
-//   commit(): renames every output written since construction into place together (CommitGroup);
-//             without it, or when it throws, none of them is left.
-// Paths are as given on the command line; `what` names the flag or argument in messages.
+// together at the end (spec/cli.md: a failed or interrupted run leaves no partial output). check():
+// UsageError (exit 2) when an output is an input or another output (the same file after following links,
+// hard links included, or the same new path); InputError naming the path (exit 1) when an output's folder
+// is missing, not a folder or not writable, or the output is not a regular file. A new output folder is
+// created once everything else passed, and removed (if still empty) when the run fails. commit(): every
+// output written since construction renamed into place together (CommitGroup), or none of them. Paths as
+// given on the command line; `what` names the flag or argument in messages. Not thread-safe.
 #pragma once
 
 #include <string>

@@ -1,20 +1,6 @@
 // The procedural face's construction, shared by its mesh, its blendshapes and its annotation
-// (internal to oris_importer).
-//
-// Rig space: centimetres, +Y up, +Z forward (the face looks down +Z), actor's left = +X.
-//
-// Vertex order:
-//   [0, skin_count)                      the skin: one closed surface with two eye openings
-//     head grid                          a latitude/longitude grid (columns x rows) with two poles, three
-//                                        rectangular holes cut out (mouth, right eye, left eye)
-//     mouth rings                        rings 1..kMouthRingCount-1 of the mouth tube (ring 0 is the
-//                                        mouth hole's border in the grid), then the cavity's cap vertex
-//     eye rings (R, then L)              rings 1..kEyeRingCount-1 (ring 0 is the eye hole's border)
-//   [eyeball_begin[e], + eyeball_count)  eyeball e (0 = R, 1 = L), a closed sphere, rigid
-//
-// Every ring holds ring_size vertices in the same order: slot 0 at the -X corner, up over the upper
-// half to slot ring_size/2 at the +X corner, back along the lower half. Consecutive rings are joined by
-// quads, so every ring is a real edge loop of the mesh.
+// (internal to oris_importer). Rig space: centimetres, +Y up, +Z forward (the face looks down +Z),
+// actor's left = +X. Deterministic, no state. The vertex order and the rings: FaceLayout below.
 #pragma once
 
 #include <array>
@@ -98,6 +84,18 @@ struct FaceDimensions {
   double jaw_hinge_y = -1.2, jaw_hinge_z = 0.8;  // the jaw rotates about the X axis through here
 };
 
+// Vertex order:
+//   [0, skin_count)                      the skin: one closed surface with two eye openings
+//     head grid                          a latitude/longitude grid (columns x rows) with two poles, three
+//                                        rectangular holes cut out (mouth, right eye, left eye)
+//     mouth rings                        rings 1..kMouthRingCount-1 of the mouth tube (ring 0 is the
+//                                        mouth hole's border in the grid), then the cavity's cap vertex
+//     eye rings (R, then L)              rings 1..kEyeRingCount-1 (ring 0 is the eye hole's border)
+//   [eyeball_begin[e], + eyeball_count)  eyeball e (0 = R, 1 = L), a closed sphere, rigid
+//
+// Every ring holds ring_size vertices in the same order: slot 0 at the -X corner, up over the upper
+// half to slot ring_size/2 at the +X corner, back along the lower half. Consecutive rings are joined by
+// quads, so every ring is a real edge loop of the mesh.
 struct FaceLayout {
   FaceDimensions dims;
   Vertices neutral;      // #V x 3, cm

@@ -1,29 +1,11 @@
-// Solver QA view of oris-viewer (`--capture CAPTURE --rig RIG`): one helmet camera's picture of a
-// frame, the solved mesh shaded through the camera's 3x4 projection with what was tracked drawn over
-// it, so the eye sees at once where the solve misses the capture:
-//
-//   tracked markers   dots at the capture's 2D marker pixels
-//   solved markers    crosses at the solved mesh's marker skin points projected through the camera,
-//                     each joined by a line to its tracked dot (the line's length is the error)
-//   traced curves     the capture's lip and lid polylines
-//
-// Two parts: CaptureQaFrame (plain data, no GL: the frame's 2D overlays and per-marker reprojection
-// errors in pixels) and CaptureQaView (draws a mesh and a CaptureQaFrame with OpenGL 3.3 core calls).
-// The view never creates a context and includes no window-system header: the caller makes a GL 3.3
-// core (or compatibility) context current, as the viewer's GLFW window and its OSMesa --screenshot
-// build both do.
-//
-//   oris::LoadedRig rig = oris::load_rig(rig_path);
-//   oris::Capture capture = oris::read_capture(capture_path);
-//   oris::validate_capture_against_rig(capture, rig.description, capture_path);
-//   oris::viewer::CaptureQaView qa;  // GL context current
-//   ...per drawn frame, `solved` the frame's #V x 3 positions in rig units (a PC2 sample / unit_m):
-//   auto f = oris::viewer::make_capture_qa_frame(capture, rig.description, frame, camera, solved, nv);
-//   qa.draw(solved, nv, triangles, nf, f, {0, 0, window_width, window_height});
-//   ImGui::TextUnformatted(oris::viewer::summary_text(f).c_str());  // or summarize(f) for the numbers
-//
-// Pixel convention of spec/formats.md: origin at the top-left corner of the image, y down, pixel
-// (i, j) centred at (i + 0.5, j + 0.5).
+// Solver QA view of oris-viewer (`--capture CAPTURE --rig RIG`): one helmet camera's picture of a frame,
+// the solved mesh shaded through the camera's 3x4 projection with what was tracked drawn over it (tracked
+// dots, solved markers as crosses joined to them by error lines, traced curves), so the eye sees at once
+// where the solve misses the capture. CaptureQaFrame is plain data (no GL); CaptureQaView draws it with
+// OpenGL 3.3 core calls on the caller's current context (it creates none). Units: rig units; pixels with
+// the spec/formats.md convention (origin at the image's top-left corner, y down, pixel (i, j) centred at
+// (i + 0.5, j + 0.5)). Threads: the view on the thread with its context current. Errors:
+// std::invalid_argument naming the camera or marker, std::runtime_error for GL errors.
 #pragma once
 
 #include <Eigen/Core>
@@ -124,6 +106,15 @@ QaViewport fit_camera_image(const Camera& camera, const QaViewport& viewport);
 
 // Draws with OpenGL 3.3 core calls on the context current when constructed (and at every draw).
 // Owns its shaders, buffers and vertex arrays; delete it while that context is still current.
+//
+//   oris::LoadedRig rig = oris::load_rig(rig_path);
+//   oris::Capture capture = oris::read_capture(capture_path);
+//   oris::validate_capture_against_rig(capture, rig.description, capture_path);
+//   oris::viewer::CaptureQaView qa;  // GL context current
+//   ...per drawn frame, `solved` the frame's #V x 3 positions in rig units (a PC2 sample / unit_m):
+//   auto f = oris::viewer::make_capture_qa_frame(capture, rig.description, frame, camera, solved, nv);
+//   qa.draw(solved, nv, triangles, nf, f, {0, 0, window_width, window_height});
+//   ImGui::TextUnformatted(oris::viewer::summary_text(f).c_str());  // or summarize(f) for the numbers
 class CaptureQaView {
  public:
   // Compiles the shaders. Throws std::runtime_error with the compiler's log when they do not compile.

@@ -1,6 +1,7 @@
 // The pinhole camera of a capture (spec/formats.md): a rig-space point X maps to pixels by
 // [u w, v w, w]^T = P [X, 1]^T with P the camera's 3x4 projection. The one implementation of this math:
-// the solver, the triangulation and the renderer (oris_render) all call these.
+// the solver, the triangulation and the renderer (oris_render) all call these. Rig units, pixels.
+// Pure functions; no errors (the caller keeps w != 0).
 #pragma once
 
 #include <Eigen/Core>

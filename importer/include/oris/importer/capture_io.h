@@ -1,5 +1,6 @@
 // Reading, validating and writing captures (`oris.capture`) and helmet rigs (`oris.cameras`),
-// spec/formats.md. Every reader throws InputError(file, JSON path, "expected ...") on bad input.
+// spec/formats.md. Every reader throws InputError(file, JSON path, "expected ...") on bad input; the
+// writers are atomic (AtomicFile). Pixels, rig units. Pure functions (safe to call concurrently).
 #pragma once
 
 #include <string>

@@ -1,9 +1,9 @@
 // CaptureReader: an `oris.capture` (spec/formats.md) read frame by frame, for shots too long to hold as
-// one JSON document (a 20-minute ICT capture is about 750 MB of JSON, several GB as a DOM). Opening it
-// reads and checks the header (every member but "frames", wherever it stands in the file; "frames" is
-// skipped over); next() then parses and checks one element of "frames" at a time. The checks are
-// read_capture's (capture_io.h), with the same InputError paths (frames[12].curves[3].points[7]); only a
-// JSON syntax error inside a frame is found when next() reaches it, and names that frame.
+// one JSON document (docs/solve.md, "Outputs": long shots). Opening it reads and checks the header (every
+// member but "frames", wherever it stands in the file; "frames" is skipped over); next() then parses and
+// checks one element of "frames" at a time. The checks are read_capture's (capture_io.h), with the same
+// InputError paths (frames[12].curves[3].points[7]); only a JSON syntax error inside a frame is found when
+// next() reaches it, and names that frame. One reader per thread.
 #pragma once
 
 #include <cstdio>

@@ -1,14 +1,10 @@
-// Baking animator overrides (oris/overrides.h) into a performance clip (oris/gltf/clip.h), so that any
-// player, the oris runtime or a glTF viewer that knows no extension, plays the edited performance with no
-// overrides file: `oris-viewer CLIP.glb --overrides O.json --bake OUT.glb` (samples/viewer).
-//
-// For every node the weights become the ones the runtime plays after the overrides: the overrides
-// compiled for the node by runtime::compile_overrides (the clip's frame range, every node's name) and
-// applied by runtime::ApplyOverridesJob at each sample's capture frame, exactly what Player does at the
-// sample times. corrective_amount scales the correctives: the exact ones are stored as raw float32
-// (decoded, times the amount) when the amount is not 1, the portable targets' deltas are scaled by it.
-// The baked clip played with no overrides therefore matches `oris bake --overrides O.json` on the
-// original (up to float rounding of the scaled corrective).
+// Baking animator overrides (oris/overrides.h) into a performance clip (oris/gltf/clip.h), so any player
+// (the oris runtime, a glTF viewer that knows no extension) plays the edited performance with no
+// overrides file: `oris-viewer CLIP.glb --overrides O.json --bake OUT.glb`. Every node's weights become
+// what runtime::ApplyOverridesJob gives at each sample's frame (as Player plays them); corrective_amount
+// scales the exact correctives (stored raw when it is not 1) and the portable targets' deltas. So the
+// baked clip matches `oris bake --overrides O.json` on the original, up to float rounding of the scaled
+// corrective. Units: metres. Errors: InputError naming the overrides file or the clip.
 #pragma once
 
 #include <string>

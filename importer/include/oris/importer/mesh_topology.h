@@ -3,6 +3,7 @@
 //
 // Conventions: F is #F x 3 (vertex indices), V is #V x 3. An "edge" is an unordered vertex pair stored
 // (a, b) with a < b; a "directed edge" a -> b is how a triangle (a, b, c) walks its sides a->b, b->c, c->a.
+// Pure functions, deterministic; indices are not checked (no errors).
 #pragma once
 
 #include <Eigen/Core>

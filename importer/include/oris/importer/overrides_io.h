@@ -1,4 +1,5 @@
-// Reading, validating and writing animator overrides (`oris.overrides`, spec/formats.md).
+// Reading, validating and writing animator overrides (`oris.overrides`, spec/formats.md). Errors:
+// InputError naming the file and the JSON path; writing is atomic. Pure functions.
 #pragma once
 
 #include <string>

@@ -1,6 +1,7 @@
 // Reading and writing PC2 vertex caches (spec/formats.md): little-endian, a 32-byte header
 // `char[12] "POINTCACHE2\0"`, int32 version = 1, int32 point_count, float32 start_frame,
 // float32 sample_rate, int32 sample_count, then sample_count x point_count x 3 float32, metres.
+// Errors: InputError naming the file and field; writing is atomic. One Pc2Writer per thread.
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,5 @@
-// Reading, validating and writing rig descriptions (`oris.rig`, spec/formats.md).
+// Reading, validating and writing rig descriptions (`oris.rig`, spec/formats.md). Errors: InputError
+// naming the file and the JSON path; writing is atomic. Pure functions (safe to call concurrently).
 #pragma once
 
 #include <string>

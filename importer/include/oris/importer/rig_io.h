@@ -1,4 +1,6 @@
-// Loading and saving blendshape rigs: glTF 2.0 (morph targets) and OBJ per shape.
+// Loading and saving blendshape rigs: glTF 2.0 (morph targets) and OBJ per shape, in rig units
+// (BlendshapeRig::unit_m metres each). Errors: InputError naming the file and field; saving is atomic.
+// Pure functions (safe to call concurrently).
 #pragma once
 
 #include <cstddef>

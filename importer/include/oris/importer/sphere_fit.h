@@ -1,4 +1,5 @@
-// Least-squares sphere fit to a point set (the ICT preset fits each cornea with it).
+// Least-squares sphere fit to a point set (the ICT preset fits each cornea with it). In the points'
+// units. A pure function; std::invalid_argument when the points cannot determine a sphere.
 #pragma once
 
 #include <Eigen/Core>

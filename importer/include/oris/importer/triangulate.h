@@ -1,4 +1,5 @@
 // Triangulating a 3D point from its 2D observations in calibrated cameras (the tracker's "bundles").
+// Pixels in, rig units out. A pure function; std::invalid_argument for fewer than 2 observations.
 #pragma once
 
 #include <Eigen/Core>

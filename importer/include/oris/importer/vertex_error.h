@@ -1,5 +1,6 @@
 // Vertex error of a solved performance against ground truth, per region and per frame, in millimetres
-// (`oris eval`). Both caches are PC2 point caches, so positions are in metres.
+// (`oris eval`). Both caches are PC2 point caches, so positions are in metres. Pure functions; errors
+// are InputError naming the file or region.
 #pragma once
 
 #include <map>

@@ -2,7 +2,8 @@
 //
 // A column drives the shape of the same name; an ARKit name without a side drives both sides when the
 // rig splits it (ICT-FaceKit has browInnerUp_L/_R and cheekPuff_L/_R for ARKit's browInnerUp and
-// cheekPuff). Columns that drive nothing are reported; shapes no column drives stay at 0.
+// cheekPuff). Columns that drive nothing are reported; shapes no column drives stay at 0. Pure
+// functions, no errors.
 #pragma once
 
 #include <string>

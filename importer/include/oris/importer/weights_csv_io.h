@@ -1,5 +1,6 @@
 // Reading and writing weights CSVs (spec/formats.md): header `frame,<shape names...>`, then one row per
-// frame: an integer frame number and one number per shape. Frames strictly increasing.
+// frame: an integer frame number and one number per shape. Frames strictly increasing. Errors:
+// InputError naming the file, line and column; writing is atomic. Pure functions.
 #pragma once
 
 #include <string>

@@ -4,6 +4,7 @@
 // the top-left corner of the top-left pixel, y down, pixel (i, j) centred at (i + 0.5, j + 0.5). The
 // renderer converts P to an OpenGL projection (gl_projection) so that GL rasterizes a vertex exactly
 // at the pixel position P gives it (up to float rounding and the rasterizer's 1/256 px snapping).
+// Pure functions; std::invalid_argument for a camera they cannot make (non-finite P, a bad size or range).
 #pragma once
 
 #include <Eigen/Core>

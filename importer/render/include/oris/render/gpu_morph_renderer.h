@@ -1,17 +1,10 @@
 // GpuMorphRenderer: the runtime's GPU path (oris/runtime/gpu_morph_layout.h, gpu_morph_shaders.h)
-// driven on an OffscreenContext (OSMesa, llvmpipe): a clip node's buffers uploaded once, then per
-// frame pass 1 (morphed positions) and pass 2 (normals) by transform feedback, and a shaded draw of
-// the result through a PinholeCamera, lit like OffscreenContext::render_shaded.
-//
-//   oris::render::OffscreenContext gl(256, 256);
-//   oris::render::GpuMorphRenderer gpu(gl, clip->node(0));
-//   oris::runtime::GpuMorphFrame frame(clip, 0);
-//   frame.evaluate(t);
-//   gpu.morph(frame);
-//   RgbaImage picture = gpu.draw(camera, style);
-//
-// The renderer keeps a reference to the context (which must outlive it) and owns its GL objects.
-// Used by one thread at a time, like the context.
+// driven on an OffscreenContext (OSMesa, llvmpipe): a clip node's buffers uploaded once, then per frame
+// pass 1 (morphed positions) and pass 2 (normals) by transform feedback, and a shaded draw of the result
+// through a PinholeCamera, lit like OffscreenContext::render_shaded. Units: metres, pixels. Threads: one
+// thread at a time, like the context (which must outlive the renderer; the renderer owns its GL objects).
+// Errors: RenderError (no GLSL 3.30, buffer textures too small, a shader that does not compile),
+// std::invalid_argument on wrong sizes.
 #pragma once
 
 #include <memory>
@@ -25,6 +18,12 @@
 
 namespace oris::render {
 
+//   oris::render::OffscreenContext gl(256, 256);
+//   oris::render::GpuMorphRenderer gpu(gl, clip->node(0));
+//   oris::runtime::GpuMorphFrame frame(clip, 0);
+//   frame.evaluate(t);
+//   gpu.morph(frame);
+//   RgbaImage picture = gpu.draw(camera, style);
 class GpuMorphRenderer {
  public:
   // Builds the node's layout, uploads it and compiles the shaders. Throws RenderError when the context

@@ -1,16 +1,11 @@
 // OffscreenContext: a headless OpenGL context (OSMesa, llvmpipe; no window, no display) that renders
-// triangle meshes seen through a PinholeCamera into images: shaded RGBA pictures, per-pixel label
-// images and camera-space depth.
-//
-// Create one per thread and reuse it across frames: the context and its framebuffer are made once and
-// only reallocated when a render asks for another size. A context is current only inside its render
-// calls, so it may move between threads, but must not be used by two threads at once.
-//
-//   oris::render::OffscreenContext gl(1920, 1080);
-//   for (...) {
-//     LabelRender r = gl.render_labels(vertices, triangles, labels, camera);
-//     bool seen = point_visible(r.depth, r.camera, marker, 1e-3);
-//   }
+// triangle meshes seen through a PinholeCamera into images: shaded RGBA pictures, per-pixel label images
+// and camera-space depth (rig units). Threads: create one per thread and reuse it across frames (the
+// framebuffer is reallocated only when a render asks for another size); a context is current only inside
+// its calls, so it may move between threads, but two threads must not use it at once. Errors: RenderError
+// saying which step failed.
+//   oris::render::OffscreenContext gl(1920, 1080);  // then per frame:
+//   LabelRender r = gl.render_labels(vertices, triangles, labels, camera);
 #pragma once
 
 #include <memory>

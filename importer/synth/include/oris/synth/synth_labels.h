@@ -1,18 +1,9 @@
 // Which part of the face each triangle of a rig is, for the synthetic capture's label buffer
 // (oris::render::FaceLabel): skin, upper and lower lip, upper and lower lid, eyeball, mouth interior,
 // teeth. Curves are traced on these labels the way a roto artist traces the picture (curve_tracing.h).
-//
-// One labeler per preset, each read off what the preset's construction or sub-meshes say:
-// - procedural (the embedded face, procedural_face_layout.h): the red of the lips is the mouth tube from
-//   the vermilion border (ring 4) in over the lip edge (ring 9) to the second inner ring (ring 11), the
-//   upper or lower half of the tube; rings 11..18 and the cap are the mouth interior; the lids are the
-//   eye tubes from the first lid ring (ring 3) to the eye opening; the eyeball spheres are eyeballs.
-// - ict (ICT-FaceKit, 26,719 vertices): the face mesh within 1 cm of the mouth opening and the mouth
-//   socket's loops that carry lip candidates are lips, the rest of the mouth socket and the gums and
-//   tongue are mouth interior, teeth are teeth, the eyeballs eyeballs; the face mesh within 0.6 cm of an
-//   eye opening and the eye sockets are lids. Upper or lower: the side of the opening (its upper or lower
-//   chain) nearest along mesh edges through the lip (lid) vertices. Lacrimal fluid, eye blend, eye
-//   occlusion and eyelashes are not rendered (they are transparent overlays or hair).
+// One labeler per preset (procedural, ict), each read off the preset's construction or sub-meshes.
+// Deterministic, pure functions. Errors: InputError naming the rig file for any other rig. What each
+// labeler calls lips and lids: docs/synth.md, "Labels".
 #pragma once
 
 #include <array>

@@ -1,5 +1,8 @@
 // Synthesizing a capture: a rig driven by known weights, seen through helmet cameras, tracked the way a
 // tracker and a roto artist would (markers, bundles, traced lip and lid curves), with the truth kept.
+// Rig units, pixels. Threads: one SynthRenderers per thread; synthesize_capture runs options.threads
+// of them, the result the same for any count. Errors: InputError naming the rig description file,
+// RenderError from the renderer.
 //
 //   SynthScene scene = make_synth_scene(rig, desc, cameras, "face.rig.json");
 //   SynthRenderers gl;
