@@ -1,4 +1,4 @@
-// The corrective codec of the performance clip (issue 5): encode_correctives (corrective_encoder.h) with
+// The corrective codec of the performance clip: encode_correctives (corrective_encoder.h) with
 // its defaults (0.1 mm exact stream, rank picked among 0, 8, ... 48; portable targets to 0.5 mm) on the
 // per-frame correctives of a solved shot, and the runtime's CorrectiveStream::decode_frame.
 //   BM_Codec_DecodeFrame/<clip>: one frame's exact correctives (C x 3 floats) decoded, cycling over the

@@ -1,4 +1,4 @@
-// Corrective codec study (issue 5): the per-frame corrective deltas of a solved performance clip
+// Corrective codec study: the per-frame corrective deltas of a solved performance clip
 // (clip.h, frames x C x 3 float32 metres) encoded several ways, side by side. A study: the prototype
 // encoders and decoders live in this file. Decoders use the standard library only (Draco excepted:
 // it is measured to say where it helps). Needs ORIS_CODEC_CLIP=<clip .glb with correctives>.

@@ -1,4 +1,4 @@
-// The runtime's frame (issue 6): sampling + overrides + blendshapes + correctives + positions and
+// The runtime's frame: sampling + overrides + blendshapes + correctives + positions and
 // normals, one thread, through oris::runtime::Player into caller buffers.
 //   BM_Runtime_EvaluateFrame/procedural: the procedural face (importer), synthetic weights (every
 //     target non-zero in every frame: the worst case), 3 override layers, a synthetic exact corrective

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Writes a long capture for the long-shot benchmark (issue 9): ICT-FaceKit driven by the facecap
+# Writes a long capture for the long-shot benchmark: ICT-FaceKit driven by the facecap
 # performance (`oris synth`, 335 frames, as scripts/make-bench-cases.sh makes ict-facecap), looped
 # forward, backward, forward, ... to FRAMES frames (default 36,000: 20 minutes at 30 fps), renumbered from
 # the first frame. The long file is written frame by frame (python3 holds only the 335-frame source).

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Measures the solver's fidelity on a synthetic case (scripts/make-bench-cases.sh) and prints the
 # tables of docs/benchmarks.md (markdown): in the rig's own subspace; out of it (the 8 mouth shapes
-# of issue 4 excluded) as the paper's figure 4; sliding against fixed contours on the lip-roll
-# frames; held-out markers. Every number comes from `oris eval` (mm) and `oris solve --report` (px).
+# of $excluded left out of the solve) as the paper's figure 4; sliding against fixed contours on the
+# lip-roll frames; held-out markers. Every number comes from `oris eval` (mm) and `oris solve --report` (px).
 #
 # usage: scripts/measure-solve.sh CASE_DIR RIG.rig.json [BUILD_DIR] [WORK_DIR]
 #   CASE_DIR holds capture.json, truth.pc2, truth_weights.csv (oris synth); needs python3.

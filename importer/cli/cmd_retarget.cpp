@@ -1,6 +1,6 @@
 // `oris retarget --clip ACTOR.glb --creature CREATURE.glb --out OUT.glb [--rig R.rig.json]
 // [--lip-threshold D] [--lip-end-points FILE.json] [--no-lip-sync] [--threads N] ...`: the actor's
-// performance played by a creature of the same topology (issue 7, paper section 5.1; clip_retarget.h):
+// performance played by a creature of the same topology (paper section 5.1; clip_retarget.h):
 // the creature rig's shapes (its own where it has the actor's target names, else deformation-transferred),
 // the actor's weights, every frame's corrective transferred by the same factored system plus the lip-sync
 // deformer's dV, compressed like the actor's (codec, tolerance, portable targets). Writes one clip with

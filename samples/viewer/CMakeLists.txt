@@ -1,4 +1,4 @@
-# oris-viewer (issue 8). libGL (GLX through GLFW) and libOSMesa both define the gl* entry points and must
+# oris-viewer. libGL (GLX through GLFW) and libOSMesa both define the gl* entry points and must
 # not meet in one process, so the viewer's code is a library linking neither (oris_viewer_core: GL calls
 # against the headers, ImGui and its OpenGL3 backend built here with direct calls), linked twice:
 #   oris-viewer           GLFW + libGL, the window; --screenshot runs oris-viewer-headless beside it

@@ -37,8 +37,8 @@ TEST(CliDispatch, EverySubcommandHasHelp) {
   }
 }
 
-// The last two stubs (issue 7's retarget, the render) are built: without arguments they are bad usage
-// naming what is missing, not "not built yet".
+// `oris retarget` and `oris render` without arguments are bad usage naming what is missing, not "not
+// built yet".
 TEST(CliDispatch, FormerlyUnbuiltSubcommandsAskForTheirArguments) {
   for (std::vector<std::string> cmd : std::vector<std::vector<std::string>>{{"retarget"}, {"render"}}) {
     const auto run = run_oris(cmd);

@@ -1,4 +1,4 @@
-// `oris retarget` on a procedural shot (issue 7): retargeting the actor's clip onto the actor's own rig
+// `oris retarget` on a procedural shot: retargeting the actor's clip onto the actor's own rig
 // gives a creature node whose runtime bake is the actor's bake to 1e-5 m on every vertex of every frame
 // (raw correctives, and with the default pca_residual codec within the tolerance plus that); the
 // wide-mouth creature of `oris rig creature` plays in the runtime (bake --node creature), moves from

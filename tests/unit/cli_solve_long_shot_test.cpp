@@ -1,5 +1,5 @@
 // `oris solve` on a capture read frame by frame with its correctives spilled to a temporary file beside
-// the output (issue 9): the temporary file is gone after a run that succeeds and after one that fails
+// the output: the temporary file is gone after a run that succeeds and after one that fails
 // once the frames are solved; a capture that is wrong in its last frame fails before anything is
 // written; "frames" before the header reads as well as after it, giving the same clip.
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
-// oris_gltf clips with several nodes (issue 7: the actor and the creature `oris retarget` adds): a
+// oris_gltf clips with several nodes (the actor and the creature `oris retarget` adds): a
 // two-node clip reads back exactly, node by node (each with its own weights, correctives and portable
 // targets, the portable info of node 1 in its mesh's extras), read_clip(path, name) picks one node, the
-// runtime loader makes one runtime node per clip node, a one-node clip keeps issue 5's layout, and
+// runtime loader makes one runtime node per clip node, a one-node clip keeps the one-node layout, and
 // malformed two-node clips (a repeated name, a shared mesh, node 1's weights or corrective vertices
 // wrong) are errors naming the field, on writing and on reading.
 #include <gtest/gtest.h>
@@ -169,7 +169,7 @@ TEST(ClipNodes, OneNodeClipKeepsTheOneNodeLayout) {
   EXPECT_EQ(parts.doc["nodes"].size(), 1u);
   EXPECT_EQ(parts.doc["extras"]["oris_clip"]["portable_correctives"]["targets"], 2);
   EXPECT_FALSE(parts.doc["meshes"][0]["extras"].contains("oris_portable_correctives"));
-  EXPECT_EQ(parts.doc["animations"][0]["samplers"][0]["input"], 7);  // issue 5's order: mesh, then times
+  EXPECT_EQ(parts.doc["animations"][0]["samplers"][0]["input"], 7);  // node 0 first: mesh, then times
 }
 
 TEST(ClipNodes, TheLoaderMakesARuntimeNodePerClipNode) {

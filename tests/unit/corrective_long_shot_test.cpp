@@ -1,4 +1,4 @@
-// Long shots (issue 9): encode_correctives from frames spilled to a temporary file (CorrectiveSpillFile)
+// Long shots: encode_correctives from frames spilled to a temporary file (CorrectiveSpillFile)
 // writes the same bytes as from the frames in memory, its p99 is the exact order statistic of every
 // per-vertex error, and the memory it takes does not grow with the shot once the shot is longer than
 // the basis sample (1,024 frames): a child process's peak RSS for a 2x longer shot is measured.

@@ -1,4 +1,4 @@
-// Clips seen by tools outside the project (issue 5 item 6), through the npm packages that
+// Clips seen by tools outside the project, through the npm packages that
 // scripts/install-deps.sh installs into tests/interop/node_modules: the Khronos glTF validator reports 0
 // errors and 0 warnings on a default (compressed, portable) clip, on a raw-codec clip and on a two-node clip
 // (`oris retarget`: actor and creature), and a node script built on @gltf-transform/core
