@@ -14,7 +14,7 @@
 //     constraints are rebuilt as ShotSolver::solve_step2 builds them (that rebuild is not timed). SparseQR of
 //     the whole face takes minutes per frame, so the QR baseline moves only the rig's "mouth" region (its
 //     border held), as BM_Solve_Corrective_QR/mouth does; corrective_ms is that SparseQR alone, and it runs one
-//     iteration (the first frame; about 10 s on the procedural mouth, 35 s on ICT's). Untimed, the same frame's
+//     iteration (the first frame; its time is in docs/benchmarks.md). Untimed, the same frame's
 //     fast path on the same region gives woodbury_mouth_ms and qr_vs_woodbury_max (largest |dV| difference,
 //     rig units: both reach the same minimizer).
 #include <benchmark/benchmark.h>

@@ -1,8 +1,8 @@
 // Wavefront OBJ meshes and OBJ-per-shape rigs (load_obj, load_obj_rig of rig_io.h).
 //
 // Only `v` and `f` records matter; everything else (vt, vn, g, o, s, usemtl, mtllib, comments) is
-// skipped. The whole file is read into one buffer and numbers are parsed with std::from_chars: ICT's
-// 54 OBJs (143 MB of text) read in about a second.
+// skipped. The whole file is read into one buffer and numbers are parsed with std::from_chars (the
+// time ICT's OBJs take: docs/benchmarks.md, "Rigs").
 #include <Eigen/Core>
 #include <cerrno>
 #include <charconv>

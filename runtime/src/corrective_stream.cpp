@@ -22,7 +22,7 @@ constexpr int64_t kMaxEscapedQ = 1 << 24;  // |q| of an escaped entry is below t
 constexpr double kMaxDeltaBoundM = 1e30;
 // Output floats decoded at a time: 2,752 whole vertices (32 KiB, in L1 or L2) while every column and the
 // chunk's residual entries pass over them. Each column is read in runs of this many codes, long enough
-// for the hardware prefetcher: 1,032 (4 KiB) took 1.2x as long on ICT's 48 columns (AMD Zen 4).
+// for the hardware prefetcher (shorter runs are slower: docs/benchmarks.md, "The runtime").
 constexpr size_t kDecodeChunkFloats = 8256;
 
 // ---------------------------------------------------------------------------------------------------
@@ -298,8 +298,8 @@ ORIS_ALWAYS_INLINE void base_chunk_body(const float* mean, const int16_t* basis1
   add_columns(basis8, columns8, floats, j0, j1, w + columns16, out);
 }
 
-// The same loop compiled three times (simd_dispatch.h): for AVX-512, for AVX2 + FMA (about 2.4x faster
-// than the baseline on the int8 columns) and for the baseline target; base_chunk picks one by the CPU.
+// The same loop compiled three times (simd_dispatch.h): for AVX-512, for AVX2 + FMA and for the
+// baseline target; base_chunk picks one by the CPU.
 ORIS_TARGET_AVX2_FMA ORIS_NOINLINE void base_chunk_avx2(
     const float* mean, const int16_t* basis16, size_t columns16, const int8_t* basis8, size_t columns8,
     size_t floats, const float* w, size_t j0, size_t j1, float* out) {

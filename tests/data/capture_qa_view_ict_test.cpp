@@ -64,7 +64,7 @@ TEST(CaptureQaViewIct, TheSolvedFrameReprojectsOntoTheTrackedMarkers) {
   std::vector<std::string> solve_args = {"solve", "--rig", ict_rig_path(), "--capture",
                                          (dir / "synth/capture.json").string(), "--out", (dir / "solved.glb").string(),
                                          "--pc2", (dir / "solved.pc2").string(), "--threads", "2", "--quiet"};
-  // The blendshape fit alone (5x faster), unless the pictures are wanted: those show the whole solve.
+  // The blendshape fit alone (much faster), unless the pictures are wanted: those show the whole solve.
   if (!png_dir) solve_args.insert(solve_args.end(), {"--no-correctives", "--no-portable"});
   const auto solve = run_oris(solve_args);
   ASSERT_EQ(solve.exit_code, 0) << solve.err;

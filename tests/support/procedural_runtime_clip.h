@@ -97,7 +97,7 @@ inline runtime::NodeData procedural_runtime_node(const std::string& name, const 
   return node;
 }
 
-// The clip (built once per test program; the creature's transfer takes about a second).
+// The clip (built once per test program: the creature's deformation transfer is the slow part).
 inline std::shared_ptr<const runtime::Clip> procedural_runtime_clip() {
   static const std::shared_ptr<const runtime::Clip> clip = [] {
     const ProceduralSetup& s = procedural_setup();

@@ -424,7 +424,8 @@ TEST(Render, ContextRendersManyFramesAtTwoSizesWithoutLeaking) {
   }
   const long growth_kib = resident_kib() - before;
   std::printf("resident memory growth over 50 frames (100 renders, 100 resizes): %ld KiB\n", growth_kib);
-  // Resizing OSMesa's own framebuffer leaks its buffers (~2 MiB per resize here); the FBO path must not.
+  // Resizing OSMesa's own framebuffer leaks its buffers (docs/benchmarks.md, "Rendering"); the FBO path
+  // must not.
   // (AddressSanitizer keeps freed memory in quarantine, so resident memory says nothing there.)
 #if defined(__SANITIZE_ADDRESS__)
   std::printf("AddressSanitizer build: resident memory not compared\n");
