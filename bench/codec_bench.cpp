@@ -61,7 +61,7 @@ Correctives read_clip_correctives(const std::string& path) {
   c.frames = clip.frame_count;
   c.mesh_vertices = int(clip.mesh.positions.size() / 3);
   c.vertices = clip.correctives->vertices;
-  if (clip.correctives->codec == "raw") {
+  if (clip.correctives->codec == oris::gltf::CorrectiveCodec::kRaw) {
     c.deltas = clip.correctives->deltas;
     return c;
   }
@@ -73,7 +73,7 @@ Correctives read_clip_correctives(const std::string& path) {
   const size_t floats = c.vertices.size() * 3;
   c.deltas.resize(size_t(c.frames) * floats);
   for (int f = 0; f < c.frames; ++f) stream.decode_frame(f, c.deltas.data() + size_t(f) * floats);
-  c.label += " (decoded " + clip.correctives->codec + ")";
+  c.label += std::string(" (decoded ") + oris::gltf::corrective_codec_name(clip.correctives->codec) + ")";
   return c;
 }
 

@@ -8,7 +8,7 @@ namespace oris::cli {
 
 nlohmann::ordered_json ClipCorrectiveSummary::json() const {
   nlohmann::ordered_json j;
-  j["codec"] = codec;
+  j["codec"] = gltf::corrective_codec_name(codec);
   j["frames"] = frames;
   j["vertices"] = vertices;
   j["rank"] = rank >= 0 ? nlohmann::ordered_json(rank) : nlohmann::ordered_json();
@@ -35,8 +35,8 @@ nlohmann::ordered_json ClipCorrectiveSummary::json() const {
 nlohmann::ordered_json corrective_options_json(const ClipCorrectiveOptions& options) {
   const CorrectiveEncodeOptions& e = options.encode;
   nlohmann::ordered_json j;
-  j["codec"] = options.codec;
-  if (options.codec == "pca_residual") {
+  j["codec"] = gltf::corrective_codec_name(options.codec);
+  if (options.codec == gltf::CorrectiveCodec::kPcaResidual) {
     j["tolerance_mm"] = e.tolerance_mm;
     j["rank"] = e.rank >= 0 ? nlohmann::ordered_json(e.rank) : nlohmann::ordered_json("auto");
   }
@@ -55,8 +55,6 @@ namespace {
 ClipCorrectiveSummary encode_node_correctives(gltf::ClipNode& clip, int frame_count, const CorrectiveFrames* frames,
                                               const ClipCorrectiveOptions& options) {
   if (!clip.correctives) throw std::invalid_argument("encode_clip_correctives: the clip has no correctives");
-  if (options.codec != "raw" && options.codec != "pca_residual")
-    throw std::invalid_argument("encode_clip_correctives: codec must be raw or pca_residual, got " + options.codec);
   gltf::ClipCorrectives& c = *clip.correctives;
   ClipCorrectiveSummary s;
   s.codec = options.codec;
@@ -65,17 +63,18 @@ ClipCorrectiveSummary encode_node_correctives(gltf::ClipNode& clip, int frame_co
   s.raw_bytes = static_cast<size_t>(frame_count) * c.vertices.size() * 12;
   s.stored_bytes = s.raw_bytes;
   s.portable = options.encode.portable;
-  if (frames && options.codec == "raw") {  // the clip stores the deltas themselves
+  const bool raw = options.codec == gltf::CorrectiveCodec::kRaw;
+  if (frames && raw) {  // the clip stores the deltas themselves
     c.deltas.resize(size_t(frames->frame_count()) * frames->floats_per_frame());
     frames->read(0, frames->frame_count(), c.deltas.data());
     frames = nullptr;
   }
-  if (options.codec == "raw" && !options.encode.portable) return s;  // nothing to encode
+  if (raw && !options.encode.portable) return s;  // nothing to encode
 
   const EncodedCorrectives encoded = frames ? encode_correctives(c.vertices, *frames, options.encode)
                                             : encode_correctives(c.vertices, frame_count, c.deltas, options.encode);
   s.encode_ms = encoded.encode_seconds * 1000.0;
-  if (options.codec == "pca_residual") {
+  if (!raw) {
     s.rank = encoded.rank;
     s.int16_columns = encoded.int16_columns;
     s.residual_bytes = encoded.residual_bytes;
@@ -83,7 +82,7 @@ ClipCorrectiveSummary encode_node_correctives(gltf::ClipNode& clip, int frame_co
     s.tolerance_mm = options.encode.tolerance_mm;
     s.max_error_mm = encoded.max_error_mm;
     s.p99_error_mm = encoded.p99_error_mm;
-    c.codec = "pca_residual";
+    c.codec = gltf::CorrectiveCodec::kPcaResidual;
     c.stream = encoded.stream;
     c.tolerance_mm = options.encode.tolerance_mm;
     c.max_error_mm = encoded.max_error_mm;

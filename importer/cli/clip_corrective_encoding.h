@@ -15,13 +15,13 @@
 namespace oris::cli {
 
 struct ClipCorrectiveOptions {
-  std::string codec = "pca_residual";  // "pca_residual" | "raw"
-  CorrectiveEncodeOptions encode;      // tolerance_mm, rank, portable, portable_tolerance_mm, threads
+  gltf::CorrectiveCodec codec = gltf::CorrectiveCodec::kPcaResidual;
+  CorrectiveEncodeOptions encode;  // tolerance_mm, rank, portable, portable_tolerance_mm, threads
 };
 
 // What the encode measured (errors are per-vertex Euclidean, mm, over every frame and corrective vertex).
 struct ClipCorrectiveSummary {
-  std::string codec;
+  gltf::CorrectiveCodec codec = gltf::CorrectiveCodec::kRaw;
   int frames = 0;
   size_t vertices = 0;            // #C
   size_t raw_bytes = 0;           // frames x #C x 12: the float32 deltas

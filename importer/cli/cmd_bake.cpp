@@ -179,7 +179,9 @@ int run_bake(int argc, char** argv) {
                                       : "blendshapes (the clip has no correctives)";
     std::printf("%s: %d frames from %d, %zu vertices, node %s: %s%s%s, %zu overrides\n", out_path.c_str(),
                 clip->frame_count(), clip->start_frame(), vertices, runtime_node.name().c_str(), what,
-                exact ? ", codec " : "", exact ? (c.raw.empty() ? "pca_residual" : "raw") : "",
+                exact ? ", codec " : "", exact ? gltf::corrective_codec_name(c.raw.empty() ? gltf::CorrectiveCodec::kPcaResidual
+                                                                   : gltf::CorrectiveCodec::kRaw)
+                      : "",
                 player.overrides().overrides.size());
   }
   return 0;

@@ -23,7 +23,7 @@ using ojson = nlohmann::ordered_json;
 
 // The exact correctives as `oris inspect` reports them (bytes as stored in the file).
 struct CorrectiveFacts {
-  std::string codec;
+  gltf::CorrectiveCodec codec = gltf::CorrectiveCodec::kRaw;
   size_t vertices = 0;             // #C
   double stream_bytes = 0;         // raw: the float32 deltas; pca_residual: the stream
   double raw_bytes = 0;            // frames x #C x 12: what raw float32 deltas take
@@ -40,7 +40,7 @@ CorrectiveFacts corrective_facts(const std::string& path, const gltf::ClipNode& 
   f.codec = c.codec;
   f.vertices = c.vertices.size();
   f.raw_bytes = 12.0 * frame_count * static_cast<double>(f.vertices);
-  f.stream_bytes = c.codec == "raw" ? 4.0 * static_cast<double>(c.deltas.size()) : static_cast<double>(c.stream.size());
+  f.stream_bytes = c.codec == gltf::CorrectiveCodec::kRaw ? 4.0 * static_cast<double>(c.deltas.size()) : static_cast<double>(c.stream.size());
   f.stored_bytes = f.stream_bytes + 4.0 * static_cast<double>(f.vertices);
   try {
     const gltf::ClipCorrectiveDecoder decoder(clip, frame_count);
@@ -85,8 +85,8 @@ ojson node_json(const std::string& path, const gltf::ClipNode& node, int frame_c
   ojson correctives;  // null without correctives
   if (node.correctives) {
     const CorrectiveFacts c = corrective_facts(path, node, frame_count);
-    const bool pca = c.codec != "raw";
-    correctives = {{"codec", c.codec},
+    const bool pca = c.codec == gltf::CorrectiveCodec::kPcaResidual;
+    correctives = {{"codec", gltf::corrective_codec_name(c.codec)},
                    {"vertices", c.vertices},
                    {"bytes", c.stored_bytes},
                    {"bytes_per_frame", c.stored_bytes / frame_count},
@@ -126,14 +126,14 @@ void print_node(const std::string& path, const gltf::ClipNode& node, int frame_c
               4.0 * target_values / 1e6, 4.0 * static_cast<double>(node.weights.size()) / 1e3);
   CorrectiveFacts c;
   if (node.correctives) c = corrective_facts(path, node, frame_count);
-  if (node.correctives && c.codec == "raw") {
+  if (node.correctives && c.codec == gltf::CorrectiveCodec::kRaw) {
     std::printf("    correctives (ORIS_corrective_deltas): codec raw, %zu vertices, %.1f MB, %.1f KB per frame, "
                 "largest displacement %.3f mm\n",
                 c.vertices, c.stored_bytes / 1e6, c.stored_bytes / frame_count / 1e3, c.largest_mm);
   } else if (node.correctives) {
     std::printf("    correctives (ORIS_corrective_deltas): codec %s, %zu vertices, stream %.3f MB = %.2f%% of %.1f MB "
                 "raw float32 (%.1f KB per frame)\n",
-                c.codec.c_str(), c.vertices, c.stream_bytes / 1e6, 100.0 * c.stream_bytes / c.raw_bytes,
+                gltf::corrective_codec_name(c.codec), c.vertices, c.stream_bytes / 1e6, 100.0 * c.stream_bytes / c.raw_bytes,
                 c.raw_bytes / 1e6, c.stream_bytes / frame_count / 1e3);
     std::printf("      rank %d (%d int16 columns), residual %.3f MB; tolerance %.3f mm, measured max error %.3f mm, "
                 "largest displacement %.3f mm\n",

@@ -19,6 +19,7 @@
 #include "clip_corrective_encoding.h"
 #include "clip_file.h"
 #include "command_files.h"
+#include "corrective_flags.h"
 #include "commands.h"
 #include "oris/gltf/clip.h"
 #include "oris/importer/atomic_file.h"
@@ -81,30 +82,13 @@ int run_merge(int argc, char** argv) {
                  "`oris solve --corrective-codec raw` and compressed once here.");
   args.positional_list("CHUNK.glb", "the chunk clips", 1);
   args.option("out", "SHOT.glb", "the merged clip to write", true);
-  args.option("corrective-codec", "pca_residual|raw",
-              "how the merged clip stores its exact correctives: the compressed stream within "
-              "--corrective-tolerance-mm, or raw float32 deltas (chunks' deltas joined as decoded)",
-              false, "pca_residual");
-  args.option("corrective-tolerance-mm", "T", "pca_residual: the max per-vertex error of every frame's corrective "
-                                              "against the joined chunks, mm",
-              false, "0.1");
-  args.option("portable-tolerance-mm", "T", "the max per-vertex error of the portable corrective morph targets "
-                                            "against the joined chunks, mm",
-              false, "0.5");
-  args.flag("no-portable", "no portable corrective morph targets (viewers then play the blendshapes only)");
+  const CorrectiveFlags flags{/*rank=*/false, /*portable=*/true, ""};  // errors against the joined chunks
+  add_corrective_flags(args, flags);
   args.option("threads", "N", "encode threads (the result does not depend on it)", false,
               std::to_string(std::max(1u, std::min(8u, std::thread::hardware_concurrency()))));
   if (!args.parse(argc, argv)) return 0;
 
-  ClipCorrectiveOptions codec;
-  codec.codec = args.get("corrective-codec");
-  if (codec.codec != "pca_residual" && codec.codec != "raw")
-    throw UsageError("oris merge: --corrective-codec must be pca_residual or raw, got \"" + codec.codec + "\"");
-  codec.encode.tolerance_mm = args.get_double("corrective-tolerance-mm");
-  if (codec.encode.tolerance_mm <= 0.0) throw UsageError("oris merge: --corrective-tolerance-mm must be > 0");
-  codec.encode.portable_tolerance_mm = args.get_double("portable-tolerance-mm");
-  if (codec.encode.portable_tolerance_mm <= 0.0) throw UsageError("oris merge: --portable-tolerance-mm must be > 0");
-  codec.encode.portable = !args.has("no-portable");
+  ClipCorrectiveOptions codec = parse_corrective_flags(args, flags, "oris merge", {});
   const long threads = args.get_int("threads");
   if (threads < 1 || threads > 256) throw UsageError("oris merge: --threads must be in 1..256");
   codec.encode.threads = static_cast<int>(threads);
@@ -172,7 +156,7 @@ int run_merge(int argc, char** argv) {
   nlohmann::json provenance = nlohmann::json::parse(merged.provenance_json);
   if (merged.correctives) {
     gltf::ClipCorrectives& c = *merged.correctives;
-    c.codec = "raw";
+    c.codec = gltf::CorrectiveCodec::kRaw;
     c.deltas = std::move(deltas);
     std::string().swap(c.stream);
     c.tolerance_mm = c.max_error_mm = 0;
@@ -195,7 +179,7 @@ int run_merge(int argc, char** argv) {
   files.commit();
   std::string correctives;
   if (merged.correctives)
-    correctives = ", correctives " + merged.correctives->codec +
+    correctives = std::string(", correctives ") + gltf::corrective_codec_name(merged.correctives->codec) +
                   (merged.portable ? " + " + std::to_string(merged.portable->target_deltas.size()) + " portable targets"
                                    : std::string());
   std::printf("%s: %zu chunks, frames %s, %d frames, %zu targets%s, %zu bytes\n", out.c_str(), chunks.size(),

@@ -19,6 +19,7 @@
 #include "clip_corrective_encoding.h"
 #include "clip_file.h"
 #include "command_files.h"
+#include "corrective_flags.h"
 #include "commands.h"
 #include "oris/importer/clip_retarget.h"
 #include "oris/importer/input_error.h"
@@ -53,7 +54,7 @@ ClipCorrectiveOptions actor_codec(const gltf::Clip& clip) {
   ClipCorrectiveOptions codec;
   if (clip.correctives) {
     codec.codec = clip.correctives->codec;
-    if (codec.codec == "pca_residual") codec.encode.tolerance_mm = clip.correctives->tolerance_mm;
+    if (codec.codec == gltf::CorrectiveCodec::kPcaResidual) codec.encode.tolerance_mm = clip.correctives->tolerance_mm;
   }
   codec.encode.portable = clip.portable.has_value();
   const nlohmann::json provenance = nlohmann::json::parse(clip.provenance_json, nullptr, false);
@@ -88,10 +89,8 @@ int run_retarget(int argc, char** argv) {
                                     "distance (lip_sync_deformer.h)", false, "1.0");
   args.option("lip-end-points", "FILE.json", "per-frame end points of the talking portion (oris.lip_end_points)");
   args.flag("no-lip-sync", "no lip-sync deformer: the creature's correctives are the transferred ones alone");
-  args.option("corrective-codec", "pca_residual|raw", "how the creature's correctives are stored (default: as the "
-                                                      "actor's)");
-  args.option("corrective-tolerance-mm", "T", "pca_residual: max per-vertex error of the creature's correctives, "
-                                              "mm (default: the actor's, else 0.1)");
+  const CorrectiveFlags flags{/*rank=*/false, /*portable=*/false, "as the actor's clip"};
+  add_corrective_flags(args, flags);
   args.option("corrective-vertex-fraction", "F", "a creature vertex carries a corrective when some frame moves it "
                                                  "more than F x the tolerance (raw: x 0.1 mm)", false, "0.05");
   args.option("threads", "N", "worker threads (the result does not depend on it)", false,
@@ -127,12 +126,7 @@ int run_retarget(int argc, char** argv) {
   clip.more_nodes.clear();
   const BlendshapeRig creature = load_rig_gltf(creature_path, args.get("creature-mesh"));
 
-  ClipCorrectiveOptions codec = actor_codec(clip);
-  if (args.has("corrective-codec")) codec.codec = args.get("corrective-codec");
-  if (codec.codec != "pca_residual" && codec.codec != "raw")
-    throw UsageError("oris retarget: --corrective-codec must be pca_residual or raw, got \"" + codec.codec + "\"");
-  if (args.has("corrective-tolerance-mm")) codec.encode.tolerance_mm = args.get_double("corrective-tolerance-mm");
-  if (!(codec.encode.tolerance_mm > 0.0)) throw UsageError("oris retarget: --corrective-tolerance-mm must be > 0");
+  ClipCorrectiveOptions codec = parse_corrective_flags(args, flags, "oris retarget", actor_codec(clip));
   codec.encode.threads = static_cast<int>(threads);
 
   const std::string rig_path = find_rig_description(args.get("rig"), clip, clip_path);
@@ -146,7 +140,7 @@ int run_retarget(int argc, char** argv) {
   ClipRetargetOptions options;
   options.threads = static_cast<int>(threads);
   options.corrective_vertex_threshold_m =
-      fraction * (codec.codec == "pca_residual" ? codec.encode.tolerance_mm : 0.1) * 1e-3;
+      fraction * (codec.codec == gltf::CorrectiveCodec::kPcaResidual ? codec.encode.tolerance_mm : 0.1) * 1e-3;
   options.actor_description = desc ? &*desc : nullptr;
   options.lip_sync = lip_sync;
   options.lip.threshold = lip_threshold;
@@ -196,7 +190,7 @@ int run_retarget(int argc, char** argv) {
       std::printf("creature correctives: %zu vertices, largest %.3f mm (lip sync %s%.3f mm), codec %s, max error %.3f "
                   "mm%s\n",
                   summary->vertices, retargeted.largest_corrective_mm, lip_sync ? "up to " : "off, ",
-                  retargeted.largest_lip_mm, summary->codec.c_str(), summary->max_error_mm,
+                  retargeted.largest_lip_mm, gltf::corrective_codec_name(summary->codec), summary->max_error_mm,
                   summary->portable ? (", " + std::to_string(summary->portable_targets) + " portable targets").c_str()
                                     : "");
     else

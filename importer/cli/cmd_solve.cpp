@@ -21,6 +21,7 @@
 #include "clip_corrective_encoding.h"
 #include "clip_file.h"
 #include "command_files.h"
+#include "corrective_flags.h"
 #include "commands.h"
 #include "oris/gltf/clip.h"
 #include "oris/corrective_stream.h"
@@ -117,19 +118,7 @@ int run_solve(int argc, char** argv) {
   args.flag("no-contours", "markers and bundles only (no lip or lid curves)");
   args.flag("fixed-contours", "keep the first solved frame's contour candidates (the paper's figure 6 comparison)");
   args.flag("no-correctives", "step 1 only: blendshape weights, no out-of-subspace corrective");
-  args.option("corrective-codec", "pca_residual|raw",
-              "how the clip stores the exact correctives: a PCA basis plus a residual bounded by "
-              "--corrective-tolerance-mm, or raw float32 deltas",
-              false, "pca_residual");
-  args.option("corrective-tolerance-mm", "T", "pca_residual: the max per-vertex error of every frame's corrective, mm",
-              false, "0.1");
-  args.option("corrective-rank", "N|auto", "pca_residual: the basis rank (auto: the smallest stream of ranks 0, 8, "
-                                           "... 48)",
-              false, "auto");
-  args.option("portable-tolerance-mm", "T", "the max per-vertex error of the portable corrective morph targets "
-                                            "(what a viewer without the oris extension shows), mm",
-              false, "0.5");
-  args.flag("no-portable", "no portable corrective morph targets (viewers then play the blendshapes only)");
+  add_corrective_flags(args, CorrectiveFlags{});
   args.option("exclude-shapes", "A,B,...", "solve with the rig minus these shapes");
   args.option("holdout-markers", "K|A,B,...", "withhold K markers (spread over the rig) or these markers from the "
                                               "solve and report how they reproject");
@@ -193,23 +182,7 @@ int run_solve(int argc, char** argv) {
   if (options.correctives && options.corrective.laplacian <= 0.0)
     throw UsageError("oris solve: --laplacian-weight must be > 0 (it makes the corrective unique)");
   if (args.has("exclude-shapes")) options.exclude_shapes = split_names(args.get("exclude-shapes"));
-  ClipCorrectiveOptions codec;
-  codec.codec = args.get("corrective-codec");
-  if (codec.codec != "pca_residual" && codec.codec != "raw")
-    throw UsageError("oris solve: --corrective-codec must be pca_residual or raw, got \"" + codec.codec + "\"");
-  codec.encode.tolerance_mm = args.get_double("corrective-tolerance-mm");
-  if (codec.encode.tolerance_mm <= 0.0) throw UsageError("oris solve: --corrective-tolerance-mm must be > 0");
-  codec.encode.portable_tolerance_mm = args.get_double("portable-tolerance-mm");
-  if (codec.encode.portable_tolerance_mm <= 0.0) throw UsageError("oris solve: --portable-tolerance-mm must be > 0");
-  if (args.get("corrective-rank") != "auto") {
-    const long rank = args.get_int("corrective-rank");
-    if (rank < 0 || rank > static_cast<long>(CorrectiveStream::kMaxRank))
-      throw UsageError("oris solve: --corrective-rank must be auto or in 0.." +
-                       std::to_string(CorrectiveStream::kMaxRank));
-    codec.encode.rank = static_cast<int>(rank);
-    codec.encode.max_rank = std::max(codec.encode.max_rank, codec.encode.rank);
-  }
-  codec.encode.portable = !args.has("no-portable");
+  ClipCorrectiveOptions codec = parse_corrective_flags(args, CorrectiveFlags{}, "oris solve", {});
   codec.encode.threads = options.threads;
 
   const LoadedRig loaded = load_rig(rig_path);
@@ -251,7 +224,7 @@ int run_solve(int argc, char** argv) {
   const auto shapes = static_cast<size_t>(rig.shape_count());
   const size_t corrective_count = solver.corrective_vertices().size();
   require_shot_fits_in_memory(capture_path, args.has("frames"), frame_count, shapes,
-                              options.correctives && codec.codec == "raw" ? corrective_count : 0);
+                              options.correctives && codec.codec == gltf::CorrectiveCodec::kRaw ? corrective_count : 0);
   gltf::Clip clip;
   clip.mesh = rig_gltf_mesh(rig, desc.unit_m, "actor", rig_path);  // metres
   clip.mesh.unit_m = 1.0;

@@ -148,11 +148,11 @@ void SolveReport::print_summary(const std::string& out_path, double setup_ms, do
   if (!correctives_) return;
   const ClipCorrectiveSummary& c = *correctives_;
   const double ratio = c.raw_bytes ? 100.0 * static_cast<double>(c.stored_bytes) / static_cast<double>(c.raw_bytes) : 0.0;
-  if (c.codec == "raw")
+  if (c.codec == gltf::CorrectiveCodec::kRaw)
     std::printf("  correctives: raw, %zu vertices, %zu bytes\n", c.vertices, c.stored_bytes);
   else
     std::printf("  correctives: %s rank %d, %zu of %zu raw bytes (%.2f%%), max error %.4f mm (p99 %.4f, tolerance %g)\n",
-                c.codec.c_str(), c.rank, c.stored_bytes, c.raw_bytes, ratio, c.max_error_mm, c.p99_error_mm,
+                gltf::corrective_codec_name(c.codec), c.rank, c.stored_bytes, c.raw_bytes, ratio, c.max_error_mm, c.p99_error_mm,
                 c.tolerance_mm);
   if (c.portable)
     std::printf("  portable: %d morph targets on %zu vertices, max error %.4f mm (p99 %.4f, tolerance %g)\n",

@@ -45,7 +45,7 @@ void bake_overrides_into_clip(gltf::Clip& clip, const Overrides& overrides, cons
         throw InputError(clip_path, e.field(), e.expected());
       }
       for (float& d : raw) d *= amount;
-      node.correctives->codec = "raw";
+      node.correctives->codec = gltf::CorrectiveCodec::kRaw;
       node.correctives->deltas = std::move(raw);
       node.correctives->stream.clear();
       node.correctives->tolerance_mm = node.correctives->max_error_mm = 0;

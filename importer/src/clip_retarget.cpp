@@ -188,7 +188,7 @@ ClipRetargetResult retarget_clip(const gltf::Clip& actor, const BlendshapeRig& c
   if (!kept.empty()) {
     gltf::ClipCorrectives& c = node.correctives.emplace();
     c.vertices = kept;
-    c.codec = "raw";
+    c.codec = gltf::CorrectiveCodec::kRaw;
     c.deltas.reserve(static_cast<size_t>(frames) * kept.size() * 3);
     for (int f = 0; f < frames; ++f) {
       const float* d = full.data() + static_cast<size_t>(f) * floats;

@@ -48,6 +48,14 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 int chunk_count(Eigen::Index n, Eigen::Index chunk) { return int((n + chunk - 1) / chunk); }
 
+}  // namespace
+
+float residual_grid_step_m(double tolerance_mm) {
+  return float(2e-3 * tolerance_mm / std::sqrt(3.0) * 0.999);
+}
+
+namespace {
+
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("encode_correctives: " + what);
 }
@@ -64,7 +72,7 @@ void check_arguments(const std::vector<uint32_t>& vertices, int frame_count, siz
                                              " floats a frame, got " + std::to_string(floats));
   const int max_rank = int(CorrectiveStream::kMaxRank);
   require(std::isfinite(o.tolerance_mm) && o.tolerance_mm > 0, "tolerance_mm: expected a finite value > 0");
-  require(std::isnormal(float(2e-3 * o.tolerance_mm / std::sqrt(3.0) * 0.999)),
+  require(std::isnormal(residual_grid_step_m(o.tolerance_mm)),
           "tolerance_mm: too small for a float32 grid step");
   require(o.max_rank >= 0 && o.max_rank <= max_rank, "max_rank: expected 0 .. 1024");
   require(o.rank >= -1 && o.rank <= max_rank, "rank: expected -1 (pick) or 0 .. 1024");
@@ -443,7 +451,7 @@ void encode_exact(const CorrectiveFrames& frames, const ShotPca& pca, const Corr
   in.frames = &frames;
   in.pca = &pca;
   in.stored = &stored;
-  in.grid_step_m = float(2e-3 * options.tolerance_mm / std::sqrt(3.0) * 0.999);
+  in.grid_step_m = residual_grid_step_m(options.tolerance_mm);
   in.threads = options.threads;
   Eigen::MatrixXf projections16(largest, frame_count), projections8(largest, frame_count);
   parallel_for(chunk_count(frame_count, kFrameChunk), options.threads, [&](int c) {

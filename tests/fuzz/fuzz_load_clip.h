@@ -92,7 +92,7 @@ inline gltf::Clip seed_clip(int columns, int frames, const std::string& codec, b
   if (codec == "raw" || codec == "pca_residual") {
     gltf::ClipCorrectives k;
     k.vertices = vertices;
-    k.codec = codec;
+    k.codec = *gltf::parse_corrective_codec(codec);
     if (codec == "raw") {
       for (int f = 0; f < frames; ++f)
         for (size_t j = 0; j < cf; ++j) k.deltas.push_back(1e-4f * float((f + int(j)) % 7) - 3e-4f);

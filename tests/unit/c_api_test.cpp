@@ -50,7 +50,7 @@ oris::gltf::Clip small_clip() {
   m.target_deltas[1][3 * 5 + 1] = -0.003f;
   for (int f = 0; f < kFrames; ++f) clip.weights.insert(clip.weights.end(), {0.2f * float(f + 1), 0.5f - 0.1f * float(f)});
   oris::gltf::ClipCorrectives c;
-  c.codec = "raw";
+  c.codec = oris::gltf::CorrectiveCodec::kRaw;
   c.vertices = {1, 6};
   for (int f = 0; f < kFrames; ++f) c.deltas.insert(c.deltas.end(), {0.001f * f, 0, 0, 0, 0.0005f, -0.0002f * f});
   clip.correctives = c;

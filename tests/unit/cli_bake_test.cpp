@@ -74,7 +74,7 @@ TEST(CliBake, DefaultClipMatchesTheUncompressedSolveWithinTheTolerance) {
   const Fixture& f = fixture();
   const oris::gltf::Clip clip = oris::gltf::read_clip(f.compressed.clip.string());
   ASSERT_TRUE(clip.correctives.has_value());
-  EXPECT_EQ(clip.correctives->codec, "pca_residual");
+  EXPECT_EQ(clip.correctives->codec, oris::gltf::CorrectiveCodec::kPcaResidual);
   EXPECT_TRUE(clip.correctives->deltas.empty());
   EXPECT_FALSE(clip.correctives->stream.empty());
 
@@ -109,7 +109,7 @@ TEST(CliBake, RawClipBakesToTheSolveToFloatPrecision) {
   const Fixture& f = fixture();
   const oris::gltf::Clip clip = oris::gltf::read_clip(f.raw.clip.string());
   ASSERT_TRUE(clip.correctives.has_value());
-  EXPECT_EQ(clip.correctives->codec, "raw");
+  EXPECT_EQ(clip.correctives->codec, oris::gltf::CorrectiveCodec::kRaw);
   // --pc2 is the uncompressed solve whatever the codec.
   EXPECT_EQ(oris::test::slurp(f.raw.pc2), oris::test::slurp(f.compressed.pc2));
   const double error_m = max_vertex_distance_m(bake(f.raw.clip, "raw"), oris::read_point_cache(f.raw.pc2.string()));

@@ -100,7 +100,7 @@ oris::gltf::Clip compressed_clip() {
   oris::gltf::Clip c = test_clip(false);
   c.correctives.emplace();
   c.correctives->vertices = {1, 2};
-  c.correctives->codec = "pca_residual";
+  c.correctives->codec = oris::gltf::CorrectiveCodec::kPcaResidual;
   std::vector<uint8_t> residual;
   std::vector<uint32_t> offsets = {0};
   for (int f = 0; f < 5; ++f) {

@@ -121,7 +121,7 @@ void expect_whole(const std::string& file) {
   EXPECT_EQ(merged.weights, whole.weights);
   ASSERT_TRUE(merged.correctives.has_value());
   EXPECT_EQ(merged.correctives->vertices, whole.correctives->vertices);
-  EXPECT_EQ(merged.correctives->codec, "raw");
+  EXPECT_EQ(merged.correctives->codec, oris::gltf::CorrectiveCodec::kRaw);
   EXPECT_EQ(merged.correctives->deltas, whole.correctives->deltas);
   EXPECT_FALSE(merged.portable.has_value());
   EXPECT_EQ(merged.mesh.positions, whole.mesh.positions);
@@ -217,7 +217,7 @@ TEST(CliMerge, ByDefaultReencodesWithinTheTolerancesWithPortableTargets) {
   EXPECT_EQ(merged.weights, whole.weights);
   EXPECT_EQ(merged.mesh.target_names, whole.mesh.target_names);  // the portable targets are split off
   ASSERT_TRUE(merged.correctives.has_value());
-  EXPECT_EQ(merged.correctives->codec, "pca_residual");
+  EXPECT_EQ(merged.correctives->codec, oris::gltf::CorrectiveCodec::kPcaResidual);
   EXPECT_EQ(merged.correctives->tolerance_mm, 0.1);
   EXPECT_LE(corrective_error_mm(merged, whole), 0.1 + 1e-4);
   ASSERT_TRUE(merged.portable.has_value());
@@ -232,7 +232,7 @@ TEST(CliMerge, ByDefaultReencodesWithinTheTolerancesWithPortableTargets) {
                 .exit_code,
             0);
   const Clip exact = oris::gltf::read_clip(raw.string());
-  EXPECT_EQ(exact.correctives->codec, "raw");
+  EXPECT_EQ(exact.correctives->codec, oris::gltf::CorrectiveCodec::kRaw);
   EXPECT_EQ(exact.correctives->deltas, whole.correctives->deltas);
   ASSERT_TRUE(exact.portable.has_value());
   EXPECT_LE(portable_error_mm(exact, whole), 0.2 + 1e-4);
@@ -251,7 +251,7 @@ TEST(CliMerge, CompressedChunksAreDecodedAndJoined) {
   options.tolerance_mm = 0.05;
   const oris::EncodedCorrectives encoded =
       oris::encode_correctives(middle.correctives->vertices, middle.frame_count, middle.correctives->deltas, options);
-  middle.correctives->codec = "pca_residual";
+  middle.correctives->codec = oris::gltf::CorrectiveCodec::kPcaResidual;
   middle.correctives->stream = encoded.stream;
   middle.correctives->tolerance_mm = 0.05;
   middle.correctives->max_error_mm = encoded.max_error_mm;
@@ -288,7 +288,7 @@ TEST(CliMerge, CompressedChunksAreDecodedAndJoined) {
   const fs::path again = k.dir / "again.glb";  // re-encoded: the two tolerances add
   ASSERT_EQ(oris::test::run_oris({"merge", k.a, compressed, k.c, "--out", again.string()}).exit_code, 0);
   const Clip reencoded = oris::gltf::read_clip(again.string());
-  EXPECT_EQ(reencoded.correctives->codec, "pca_residual");
+  EXPECT_EQ(reencoded.correctives->codec, oris::gltf::CorrectiveCodec::kPcaResidual);
   EXPECT_LE(corrective_error_mm(reencoded, whole), 0.05 + 0.1 + 1e-4);
   ASSERT_TRUE(reencoded.portable.has_value());
   EXPECT_GT(reencoded.portable->target_deltas.size(), 0u);

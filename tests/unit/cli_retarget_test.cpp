@@ -103,7 +103,7 @@ TEST(CliRetarget, OntoTheActorItselfReproducesTheActorsBakeRaw) {
   const oris::gltf::Clip clip = oris::gltf::read_clip(self.string());
   ASSERT_EQ(clip.node_count(), 2u);
   ASSERT_TRUE(clip.more_nodes[0].correctives.has_value());
-  EXPECT_EQ(clip.more_nodes[0].correctives->codec, "raw");
+  EXPECT_EQ(clip.more_nodes[0].correctives->codec, oris::gltf::CorrectiveCodec::kRaw);
 }
 
 TEST(CliRetarget, OntoTheActorItselfWithTheLipSyncDeformerStillReproducesTheActor) {
@@ -119,7 +119,7 @@ TEST(CliRetarget, CompressedClipRetargetsWithinTheActorsTolerance) {
   const oris::gltf::Clip clip = oris::gltf::read_clip(self.string());
   ASSERT_EQ(clip.node_count(), 2u);
   ASSERT_TRUE(clip.more_nodes[0].correctives.has_value());
-  EXPECT_EQ(clip.more_nodes[0].correctives->codec, "pca_residual");
+  EXPECT_EQ(clip.more_nodes[0].correctives->codec, oris::gltf::CorrectiveCodec::kPcaResidual);
   EXPECT_EQ(clip.more_nodes[0].correctives->tolerance_mm, clip.correctives->tolerance_mm);
   EXPECT_EQ(clip.more_nodes[0].portable.has_value(), clip.portable.has_value());
   // Creature vs actor: the creature's encode error (<= the tolerance) and the dropped small vertices.

@@ -176,7 +176,7 @@ TEST(CliSolve, DefaultSolveWritesClipPc2WeightsAndReportThatAgree) {
   for (int v : desc.fixed_vertices) expected_set.erase(v);
   const std::vector<uint32_t> expected(expected_set.begin(), expected_set.end());
   EXPECT_EQ(clip.correctives->vertices, expected);
-  EXPECT_EQ(clip.correctives->codec, "pca_residual");  // compressed by default
+  EXPECT_EQ(clip.correctives->codec, oris::gltf::CorrectiveCodec::kPcaResidual);  // compressed by default
   const size_t corrective_count = clip.correctives->vertices.size();
   const std::vector<float> deltas = decoded_correctives(clip);
   ASSERT_EQ(deltas.size(), kFrames * corrective_count * 3);
@@ -366,7 +366,7 @@ TEST(CliSolve, CorrectiveCodecFlagsDoWhatTheySay) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const oris::gltf::Clip raw_clip = oris::gltf::read_clip(raw.clip.string());
   ASSERT_TRUE(raw_clip.correctives.has_value());
-  EXPECT_EQ(raw_clip.correctives->codec, "raw");
+  EXPECT_EQ(raw_clip.correctives->codec, oris::gltf::CorrectiveCodec::kRaw);
   EXPECT_FALSE(raw_clip.portable.has_value());
   EXPECT_EQ(slurp(raw.pc2), slurp(whole().pc2));
   Json c = read_json(raw.report)["correctives"];

@@ -363,7 +363,7 @@ Clip pca_clip(bool with_portable = true) {
   Clip c = small_clip(false);
   ClipCorrectives k;
   k.vertices = {1, 4, 7};
-  k.codec = "pca_residual";
+  k.codec = oris::gltf::CorrectiveCodec::kPcaResidual;
   k.stream = hand_stream(5);
   k.tolerance_mm = 0.1;
   k.max_error_mm = 0.07;
@@ -388,7 +388,7 @@ TEST(ClipFormat, RoundTripsPcaResidualAndPortableTargets) {
   expect_same_mesh(back, clip);  // the rig's two shapes only: the portable targets are split off
   EXPECT_EQ(back.weights, clip.weights);
   ASSERT_TRUE(back.correctives.has_value());
-  EXPECT_EQ(back.correctives->codec, "pca_residual");
+  EXPECT_EQ(back.correctives->codec, oris::gltf::CorrectiveCodec::kPcaResidual);
   EXPECT_EQ(back.correctives->vertices, (std::vector<uint32_t>{1, 4, 7}));
   EXPECT_EQ(back.correctives->stream, clip.correctives->stream);
   EXPECT_TRUE(back.correctives->deltas.empty());
@@ -427,7 +427,7 @@ TEST(ClipFormat, RawDecoderCopiesTheDeltasAndPortableWorksWithRaw) {
   Clip clip = small_clip(true);
   clip.portable = pca_clip().portable;
   const Clip back = read(encode_clip_glb(clip));
-  EXPECT_EQ(back.correctives->codec, "raw");
+  EXPECT_EQ(back.correctives->codec, oris::gltf::CorrectiveCodec::kRaw);
   EXPECT_EQ(back.correctives->deltas, clip.correctives->deltas);
   EXPECT_EQ(back.portable->weights, clip.portable->weights);
   const ClipCorrectiveDecoder decoder(back);
@@ -488,9 +488,6 @@ TEST(ClipFormat, EncoderRefusesInconsistentStreamsAndPortableTargets) {
   c = pca_clip();
   c.correctives->stream[0] = 'X';  // magic
   EXPECT_EQ(field_of(c), "correctives.stream");
-  c = pca_clip();
-  c.correctives->codec = "zstd";
-  EXPECT_EQ(field_of(c), "correctives.codec");
   c = pca_clip();
   c.correctives->tolerance_mm = 0;
   EXPECT_EQ(field_of(c), "correctives.tolerance_mm");

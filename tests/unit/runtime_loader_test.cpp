@@ -97,7 +97,7 @@ Clip test_clip(const std::string& codec) {
     c.weights.insert(c.weights.end(), {0.15f * f, 1.0f - 0.125f * f, f % 2 ? 0.6f : 0.2f});
   oris::gltf::ClipCorrectives k;
   k.vertices = kCorrectiveVertices;
-  k.codec = codec;
+  k.codec = *oris::gltf::parse_corrective_codec(codec);
   if (codec == "raw") {
     for (int f = 0; f < kFrames; ++f)
       for (size_t j = 0; j < kCorrectiveFloats; ++j) k.deltas.push_back(1e-4f * float((3 * f + int(j)) % 11) - 5e-4f);
@@ -130,7 +130,7 @@ std::vector<double> expected_mesh(const Clip& c, int f, bool correctives) {
     for (size_t i = 0; i < x.size(); ++i) x[i] += double(c.weights[f * shapes + k]) * c.mesh.target_deltas[k][i];
   if (!correctives) return x;
   for (size_t j = 0; j < kCorrectiveFloats; ++j) {
-    const double d = c.correctives->codec == "raw" ? double(c.correctives->deltas[f * kCorrectiveFloats + j])
+    const double d = c.correctives->codec == oris::gltf::CorrectiveCodec::kRaw ? double(c.correctives->deltas[f * kCorrectiveFloats + j])
                                                    : pca_delta(f, j);
     x[3 * kCorrectiveVertices[j / 3] + j % 3] += d;
   }

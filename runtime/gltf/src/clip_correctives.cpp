@@ -30,12 +30,12 @@ ClipCorrectiveDecoder::ClipCorrectiveDecoder(const ClipNode& node, int frame_cou
     : correctives_(&correctives_of(node)), frame_count_(frame_count) {
   const size_t floats = correctives_->vertices.size() * 3;
   if (frame_count_ < 1) fail("frame_count", "at least 1 sample");
-  if (correctives_->codec == kRawCodec) {
+  if (correctives_->codec == CorrectiveCodec::kRaw) {
     if (correctives_->deltas.size() != size_t(frame_count_) * floats)
       fail("correctives.deltas", std::to_string(size_t(frame_count_) * floats) +
                                      " values (frame_count x #vertices x 3), found " +
                                      std::to_string(correctives_->deltas.size()));
-  } else if (correctives_->codec == kPcaResidualCodec) {
+  } else {
     std::string error;
     if (!stream_.parse(reinterpret_cast<const uint8_t*>(correctives_->stream.data()), correctives_->stream.size(),
                        &error))
@@ -45,8 +45,6 @@ ClipCorrectiveDecoder::ClipCorrectiveDecoder(const ClipNode& node, int frame_cou
                                      std::to_string(correctives_->vertices.size()) + ", found " +
                                      std::to_string(stream_.frame_count()) + " and " +
                                      std::to_string(stream_.vertex_count()));
-  } else {
-    fail("correctives.codec", "\"raw\" or \"pca_residual\", found \"" + correctives_->codec + "\"");
   }
 }
 
@@ -54,7 +52,7 @@ void ClipCorrectiveDecoder::decode(int sample, float* out) const {
   if (sample < 0 || sample >= frame_count_)
     fail("sample", "a sample in 0.." + std::to_string(frame_count_ - 1) + ", found " + std::to_string(sample));
   const size_t floats = vertex_count() * 3;
-  if (correctives_->codec == kRawCodec)
+  if (correctives_->codec == CorrectiveCodec::kRaw)
     std::memcpy(out, correctives_->deltas.data() + size_t(sample) * floats, floats * sizeof(float));
   else
     stream_.decode_frame(sample, out);

@@ -7,8 +7,6 @@
 namespace oris::gltf::internal {
 
 constexpr const char* kCorrectiveExtension = "ORIS_corrective_deltas";
-constexpr const char* kRawCodec = "raw";
-constexpr const char* kPcaResidualCodec = "pca_residual";
 // Portable weights are in [0, 1]; a reader allows float rounding of this much outside.
 constexpr float kPortableWeightSlack = 1e-6f;
 

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <set>
 
 #include "clip_layout.h"
@@ -285,10 +286,12 @@ void read_correctives(Document& doc, size_t node, int frame_count, ClipNode& cli
   const json* version = Document::member(*ext, "version");
   if (!version || !version->is_number_integer() || version->get<int64_t>() != 1)
     doc.fail(epath + ".version", "1, found " + (version ? version->dump() : std::string("nothing")));
-  const json* codec = Document::member(*ext, "codec");
-  if (!codec || (*codec != kRawCodec && *codec != kPcaResidualCodec))
-    doc.fail(epath + ".codec", "\"raw\" or \"pca_residual\" (the codecs this reader knows), found " +
-                                   (codec ? codec->dump() : "nothing"));
+  const json* codec_name = Document::member(*ext, "codec");
+  const std::optional<CorrectiveCodec> codec =
+      codec_name && codec_name->is_string() ? parse_corrective_codec(codec_name->get<std::string>()) : std::nullopt;
+  if (!codec)
+    doc.fail(epath + ".codec", std::string(corrective_codec_choices()) + " (the codecs this reader knows), found " +
+                                   (codec_name ? codec_name->dump() : "nothing"));
 
   ClipCorrectives correctives;
   const std::string vfield = epath + ".vertices";
@@ -310,8 +313,8 @@ void read_correctives(Document& doc, size_t node, int frame_count, ClipNode& cli
         correctives.vertices[i] = index;
       },
       [&](size_t n) { correctives.vertices.resize(n); });
-  correctives.codec = codec->get<std::string>();
-  if (correctives.codec == kRawCodec) {
+  correctives.codec = *codec;
+  if (correctives.codec == CorrectiveCodec::kRaw) {
     correctives.deltas = read_floats(doc, doc.reference(*ext, "deltas", epath, "accessors"), epath + ".deltas",
                                      kDeltasUse, static_cast<size_t>(frame_count) * count,
                                      "frame_count x #corrective vertices");

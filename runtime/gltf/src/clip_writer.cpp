@@ -32,7 +32,7 @@ bool all_finite(const std::vector<float>& values) {
 // The exact correctives' payload for their codec (the vertices are checked by the caller).
 void validate_codec(const ClipCorrectives& c, size_t frames) {
   const size_t count = c.vertices.size();
-  if (c.codec == kRawCodec) {
+  if (c.codec == CorrectiveCodec::kRaw) {
     if (c.deltas.size() != frames * count * 3)
       fail("correctives.deltas", std::to_string(frames * count * 3) + " values (frame_count x #vertices x 3), found " +
                                      std::to_string(c.deltas.size()));
@@ -40,8 +40,6 @@ void validate_codec(const ClipCorrectives& c, size_t frames) {
     if (!c.stream.empty()) fail("correctives.stream", "no stream with codec \"raw\" (the deltas hold the values)");
     return;
   }
-  if (c.codec != kPcaResidualCodec)
-    fail("correctives.codec", "\"raw\" or \"pca_residual\", found \"" + c.codec + "\"");
   if (!c.deltas.empty())
     fail("correctives.deltas", "no deltas with codec \"pca_residual\" (the stream holds them)");
   oris::CorrectiveStream stream;
@@ -232,8 +230,8 @@ json append_node_animation(const ClipNode& node, size_t k, size_t frames, Binary
     vertices["min"] = {c.vertices.front()};
     vertices["max"] = {c.vertices.back()};
     accessors.push_back(std::move(vertices));
-    json extension = {{"version", 1}, {"codec", c.codec}, {"vertices", vertices_index}};
-    if (c.codec == kRawCodec) {
+    json extension = {{"version", 1}, {"codec", corrective_codec_name(c.codec)}, {"vertices", vertices_index}};
+    if (c.codec == CorrectiveCodec::kRaw) {
       extension["deltas"] = accessors.size();
       accessors.push_back({{"bufferView", builder.add_view(c.deltas.data(), c.deltas.size() * 4, 0)},
                            {"componentType", kFloat},

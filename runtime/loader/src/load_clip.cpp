@@ -42,14 +42,12 @@ oris::runtime::NodeCorrectives node_correctives(const oris::gltf::ClipCorrective
   oris::runtime::NodeCorrectives out;
   out.vertices = c.vertices;
   const std::string field = "nodes[" + node + "].extensions.ORIS_corrective_deltas";
-  if (c.codec == "raw") {
+  if (c.codec == oris::gltf::CorrectiveCodec::kRaw) {
     out.raw = c.deltas;
-  } else if (c.codec == "pca_residual") {
+  } else {
     std::string error;
     if (!out.stream.parse(reinterpret_cast<const uint8_t*>(c.stream.data()), c.stream.size(), &error))
       throw GltfError(path, field + ".stream", "a valid pca_residual stream (" + error + ")");
-  } else {
-    throw GltfError(path, field + ".codec", "\"raw\" or \"pca_residual\", found \"" + c.codec + "\"");
   }
   return out;
 }

@@ -16,6 +16,11 @@
 
 namespace oris {
 
+// The grid the exact stream's residual is rounded to, metres: a step of 2 t / sqrt(3) (t the tolerance,
+// mm) keeps each component's rounding within t / sqrt(3) and so a vertex's Euclidean error within t;
+// the step is 0.1% smaller so that the decode's float rounding stays inside the bound too.
+float residual_grid_step_m(double tolerance_mm);
+
 struct CorrectiveEncodeOptions {
   double tolerance_mm = 0.1;            // exact stream: max per-vertex Euclidean error, mm, > 0
   int max_rank = 48;                    // exact stream: the largest basis rank tried (decode time grows with it)

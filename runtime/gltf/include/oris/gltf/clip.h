@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "oris/corrective_stream.h"
+#include "oris/gltf/corrective_codec.h"
 #include "oris/gltf/gltf_mesh.h"
 
 namespace oris::gltf {
@@ -21,7 +22,7 @@ namespace oris::gltf {
 // "pca_residual" (the exact stream, sdk/include/oris/corrective_stream.h).
 struct ClipCorrectives {
   std::vector<uint32_t> vertices;  // #C vertex indices the corrective may move, strictly increasing, < #V
-  std::string codec = "raw";       // "raw" | "pca_residual"
+  CorrectiveCodec codec = CorrectiveCodec::kRaw;
   std::vector<float> deltas;       // raw: frame_count x #C x 3, metres, frame-major; else empty
   std::string stream;              // pca_residual: the stream's bytes (frame_count frames, #C vertices)
   double tolerance_mm = 0;         // pca_residual: the max per-vertex error it was encoded to
