@@ -163,8 +163,7 @@ bool EvaluateNormalsJob::Validate() const {
   return positions.size() == vertex_count && positions.valid_for(3) && normals.size() == vertex_count &&
          normals.valid_for(3) &&
          static_cast<const void*>(positions.data()) != static_cast<const void*>(normals.data()) &&
-         (scratch.empty() || (scratch.data() && (scratch.size() == 4 * vertex_count ||
-                                                 scratch.size() == 3 * node->layout().moving_triangle_count())));
+         (scratch.empty() || (scratch.data() && scratch.size() == 4 * vertex_count));
 }
 
 bool EvaluateNormalsJob::Run() const {

@@ -111,7 +111,6 @@ TEST(RuntimeAllocation, JobsRunAllocatesNothing) {
   ASSERT_TRUE(compile_overrides(overrides, *clip, 0, &compiled, &error)) << error;
   const size_t v = node.vertex_count(), c = node.corrective_vertex_count();
   std::vector<float> w(node.target_count()), corrective(3 * c), scratch(3 * c), positions(3 * v), normals(3 * v);
-  std::vector<float> faces(node.layout().moving_triangle_count() * 3);
   const size_t calls = heap_calls([&] {
     for (double time : {0.2, 0.41, 0.55, 1.3}) {
       EXPECT_TRUE((SampleWeightsJob{&node.weights(), time, node.target_count(), Span<float>(w)}.Run()));
@@ -125,7 +124,7 @@ TEST(RuntimeAllocation, JobsRunAllocatesNothing) {
       evaluate.positions = StridedSpan<float>::packed(Span<float>(positions));
       EXPECT_TRUE(evaluate.Run());
       EXPECT_TRUE((EvaluateNormalsJob{&node, StridedSpan<const float>::packed(Span<const float>(positions)),
-                                      StridedSpan<float>::packed(Span<float>(normals)), Span<float>(faces)}.Run()));
+                                      StridedSpan<float>::packed(Span<float>(normals)), Span<float>()}.Run()));
     }
   });
   EXPECT_EQ(calls, 0u);

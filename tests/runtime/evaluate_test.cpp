@@ -146,10 +146,19 @@ TEST(RuntimeEvaluate, NormalsOfAKnownMeshAreAreaWeighted) {
     p.weights = Span<const float>(weights);
     p.positions = StridedSpan<float>::packed(Span<float>(positions));
     ASSERT_TRUE(p.Run());
-    std::vector<float> faces(n.layout().moving_triangle_count() * 3);
-    const EvaluateNormalsJob job{&n, StridedSpan<const float>::packed(Span<const float>(positions)),
-                                 StridedSpan<float>::packed(Span<float>(normals)), Span<float>(faces)};
+    EvaluateNormalsJob job{&n, StridedSpan<const float>::packed(Span<const float>(positions)),
+                           StridedSpan<float>::packed(Span<float>(normals)), Span<float>()};
     ASSERT_TRUE(job.Run());
+    // The scratch is empty or #V x 4 floats (the sums), nothing else: not the 3 floats per moving
+    // triangle that earlier versions took.
+    std::vector<float> sums(4 * 6), wrong(3);
+    job.scratch = Span<float>(wrong);
+    EXPECT_FALSE(job.Validate());
+    job.scratch = Span<float>(sums);
+    std::vector<float> fast(18);
+    job.normals = StridedSpan<float>::packed(Span<float>(fast));
+    ASSERT_TRUE(job.Run());
+    EXPECT_EQ(fast, normals);
     const double az = w == 0 ? 1.0 : 2.0, length = std::sqrt(16.0 + az * az);
     EXPECT_NEAR(normals[0], 4 / length, 1e-6);
     EXPECT_NEAR(normals[1], 0, 1e-6);
@@ -248,9 +257,8 @@ TEST(RuntimePlayer, EqualsTheJobsChained) {
       evaluate.corrective_amount = 0.5f;
       evaluate.positions = StridedSpan<float>::packed(Span<float>(p));
       ASSERT_TRUE(evaluate.Run());
-      std::vector<float> faces(node.layout().moving_triangle_count() * 3);
       ASSERT_TRUE((EvaluateNormalsJob{&node, StridedSpan<const float>::packed(Span<const float>(p)),
-                                      StridedSpan<float>::packed(Span<float>(n)), Span<float>(faces)}.Run()));
+                                      StridedSpan<float>::packed(Span<float>(n)), Span<float>()}.Run()));
       for (size_t k = 0; k < w.size(); ++k) EXPECT_EQ(player.weights()[k], w[k]);
       EXPECT_EQ(positions, p) << node.name() << " t " << time;
       EXPECT_EQ(normals, n) << node.name() << " t " << time;

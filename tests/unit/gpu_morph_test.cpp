@@ -96,8 +96,7 @@ void compare_node(const char* node_name, const Case& c, Worst* worst) {
   }
   const size_t nv = clip->node(node).vertex_count();
   const double size = mesh_size(clip->node(node));
-  std::vector<float> cpu_p(nv * 3), cpu_n(nv * 3), gpu_p, gpu_n, job_n(nv * 3),
-      scratch(clip->node(node).layout().moving_triangle_count() * 3);
+  std::vector<float> cpu_p(nv * 3), cpu_n(nv * 3), gpu_p, gpu_n, job_n(nv * 3);
   double moved = 0.0;
   for (double sample : {0.0, 3.0, 7.5, 12.0, 13.25, 17.0, 23.0}) {
     const double t = sample / clip->fps();
@@ -111,7 +110,7 @@ void compare_node(const char* node_name, const Case& c, Worst* worst) {
     // Pass 2 against the CPU's normals job on pass 1's own positions: the same arithmetic, so they
     // agree to float rounding whatever the positions.
     runtime::EvaluateNormalsJob job{&clip->node(node), StridedSpan<const float>::packed(Span<const float>(gpu_p)),
-                                    StridedSpan<float>::packed(Span<float>(job_n)), Span<float>(scratch)};
+                                    StridedSpan<float>::packed(Span<float>(job_n)), Span<float>()};
     ASSERT_TRUE(job.Run());
     const double dp = max_abs_difference(cpu_p, gpu_p), dn = max_abs_difference(job_n, gpu_n),
                  dn_player = max_abs_difference(cpu_n, gpu_n);

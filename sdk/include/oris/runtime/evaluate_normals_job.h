@@ -3,7 +3,7 @@
 // normal can change (NodeLayout::normal_vertices) are recomputed: each starts from the precomputed sum
 // of its static triangles, the moving triangles (paired into quads, in mesh order) add their face normal to their three
 // corners, then those vertices are normalized into the output; the rest get the neutral normal. The sums
-// accumulate in the scratch when it has 4 x #V floats (16-byte lanes: the fast path), else in the output;
+// accumulate in the scratch when it has 4 x #V floats (16-byte lanes: the fast path), in the output when it is empty;
 // both give the same bits.
 // Float arithmetic; on x86 CPUs with AVX2 + FMA (or AVX-512) an AVX2 (AVX-512) build picked at run
 // time (the last bit can differ from CPUs without FMA, never between threads or calls of one process).
@@ -20,9 +20,7 @@ struct EvaluateNormalsJob {
   StridedSpan<const float> positions;  // #V x 3, EvaluatePositionsJob's output
   StridedSpan<float> normals;          // #V x 3 out, unit length; must not overlap positions' elements
   Span<float> scratch;                 // empty, or #V x 4 floats (the sums; no alignment needed; must
-                                       // not overlap positions or normals), or 3 x
-                                       // NodeLayout::moving_triangle_count() floats (what earlier
-                                       // versions needed: accepted, unused)
+                                       // not overlap positions or normals)
 
   bool Validate() const;
   bool Run() const;  // false (normals untouched) when invalid
