@@ -1,4 +1,4 @@
-// The runtime's frame (issue 6): sampling + overrides + blendshapes + correctives + positions and
+// The runtime's frame: sampling + overrides + blendshapes + correctives + positions and
 // normals, one thread, through oris::runtime::Player into caller buffers.
 //   BM_Runtime_EvaluateFrame/procedural: the procedural face (importer), synthetic weights (every
 //     target non-zero in every frame: the worst case), 3 override layers, a synthetic exact corrective
@@ -43,6 +43,8 @@
 #include "oris/runtime/apply_overrides_job.h"
 #include "oris/runtime/player.h"
 #include "oris/runtime/sample_weights_job.h"
+
+#include "node_layout.h"  // runtime/src (oris_runtime_internal): the layout's sizes for the counters
 
 namespace {
 
@@ -136,7 +138,7 @@ oris::Overrides synthetic_overrides(const std::vector<std::string>& targets) {
 
 size_t touched_bytes(const Clip& clip) {
   const ClipNode& n = clip.node(0);
-  const NodeLayout& l = n.layout();
+  const NodeLayout& l = node_layout(n);
   const oris::CorrectiveStream& s = n.correctives().stream;
   const size_t v = n.vertex_count(), c = n.corrective_vertex_count();
   size_t bytes = 12 * v + l.run_codes.size() * sizeof(int16_t) + l.run_codes8.size() +
@@ -248,13 +250,13 @@ void set_case_counters(benchmark::State& state, const Case& c) {
   state.counters["vertices"] = double(n.vertex_count());
   state.counters["targets"] = double(n.target_count());
   state.counters["corrective_vertices"] = double(n.corrective_vertex_count());
-  state.counters["moving_triangles"] = double(n.layout().moving_triangle_count());
-  state.counters["moving_quads"] = double(n.layout().moving_quads.size() / 4);
-  state.counters["codes16"] = double(n.layout().run_codes.size());
-  state.counters["codes8"] = double(n.layout().run_codes8.size());
-  state.counters["codes32"] = double(n.layout().float_run_deltas.size());
-  state.counters["runs"] = double(n.layout().runs.size() + n.layout().runs8.size() + n.layout().float_runs.size());
-  state.counters["normal_vertices"] = double(n.layout().normal_vertices.size());
+  state.counters["moving_triangles"] = double(node_layout(n).moving_triangle_count());
+  state.counters["moving_quads"] = double(node_layout(n).moving_quads.size() / 4);
+  state.counters["codes16"] = double(node_layout(n).run_codes.size());
+  state.counters["codes8"] = double(node_layout(n).run_codes8.size());
+  state.counters["codes32"] = double(node_layout(n).float_run_deltas.size());
+  state.counters["runs"] = double(node_layout(n).runs.size() + node_layout(n).runs8.size() + node_layout(n).float_runs.size());
+  state.counters["normal_vertices"] = double(node_layout(n).normal_vertices.size());
 }
 
 // `half`: evaluate at half frames (two corrective frames blended, one cached).

@@ -8,6 +8,13 @@ target_compile_definitions(oris_runtime PRIVATE ORIS_VERSION_STRING="${PROJECT_V
 # IEEE results are unchanged).
 target_compile_options(oris_runtime PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-fno-math-errno -fno-trapping-math>)
 
+# oris_runtime_internal: oris_runtime plus its private headers (runtime/src: node_layout.h, ...), for the
+# tests and benchmarks that check the internals. Never installed or exported: the package's include
+# directory holds sdk/include only.
+add_library(oris_runtime_internal INTERFACE)
+target_include_directories(oris_runtime_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(oris_runtime_internal INTERFACE oris_runtime)
+
 # oris_gltf: glTF 2.0 loading and writing (tinygltf), its own library so the runtime core never sees JSON.
 # It links the runtime core to validate the corrective stream a clip carries.
 file(GLOB ORIS_GLTF_SOURCES CONFIGURE_DEPENDS gltf/src/*.cpp)

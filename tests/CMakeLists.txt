@@ -23,10 +23,11 @@ target_compile_definitions(oris_unit_tests PRIVATE ORIS_SOURCE_DIR="${PROJECT_SO
 set_property(TARGET oris_unit_tests PROPERTY CROSSCOMPILING_EMULATOR ${ORIS_TEST_LAUNCHER})
 gtest_discover_tests(oris_unit_tests DISCOVERY_TIMEOUT 60)
 
-# Runtime tests: oris_runtime alone (what a game links), built as C++17 like it; no data.
+# Runtime tests: oris_runtime alone (what a game links, plus its private headers for the layout
+# checks: oris_runtime_internal), built as C++17 like it; no data.
 file(GLOB ORIS_RUNTIME_TEST_SOURCES CONFIGURE_DEPENDS runtime/*.cpp)
 add_executable(oris_runtime_tests ${ORIS_RUNTIME_TEST_SOURCES})
-target_link_libraries(oris_runtime_tests PRIVATE oris_runtime GTest::gtest GTest::gtest_main)
+target_link_libraries(oris_runtime_tests PRIVATE oris_runtime_internal GTest::gtest GTest::gtest_main)
 set_target_properties(oris_runtime_tests PROPERTIES CXX_STANDARD 17)
 gtest_discover_tests(oris_runtime_tests DISCOVERY_TIMEOUT 60)
 

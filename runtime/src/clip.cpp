@@ -1,4 +1,5 @@
-// The runtime clip: validation and the per-node evaluation layout (sdk/include/oris/runtime/clip.h).
+// The runtime clip: validation and the per-node evaluation layout (sdk/include/oris/runtime/clip.h,
+// node_layout.h).
 #include "oris/runtime/clip.h"
 
 #include <algorithm>
@@ -6,6 +7,8 @@
 #include <limits>
 #include <set>
 #include <sstream>
+
+#include "node_layout.h"
 
 namespace oris::runtime {
 
@@ -422,6 +425,8 @@ MorphTargets sparse_morph_targets(std::vector<std::string> names, const std::vec
   return t;
 }
 
+const NodeLayout& node_layout(const ClipNode& node) { return *node.layout_; }
+
 int ClipNode::find_target(const std::string& name) const {
   const auto& names = data_.targets.names;
   for (size_t k = 0; k < names.size(); ++k)
@@ -459,7 +464,7 @@ std::shared_ptr<const Clip> Clip::create(ClipData data, std::string* error) {
   clip->frame_count_ = data.frame_count;
   clip->nodes_.resize(data.nodes.size());
   for (size_t n = 0; n < data.nodes.size(); ++n) {
-    clip->nodes_[n].layout_ = derive_layout(data.nodes[n]);
+    clip->nodes_[n].layout_ = std::make_shared<const NodeLayout>(derive_layout(data.nodes[n]));
     clip->nodes_[n].data_ = std::move(data.nodes[n]);
   }
   return clip;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "float4.h"
+#include "node_layout.h"
 #include "simd_dispatch.h"
 
 namespace oris::runtime {
@@ -168,7 +169,7 @@ bool EvaluateNormalsJob::Validate() const {
 
 bool EvaluateNormalsJob::Run() const {
   if (!Validate()) return false;
-  const NodeLayout& layout = node->layout();
+  const NodeLayout& layout = node_layout(*node);
   const float* neutral = layout.neutral_normals.data();
   const std::vector<uint32_t>& keep = layout.neutral_normal_runs;  // (first, count) pairs
   for (size_t r = 0; r + 1 < keep.size(); r += 2) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "node_layout.h"
 #include "simd_dispatch.h"
 
 #if ORIS_SIMD_DISPATCH
@@ -161,7 +162,7 @@ void add_corrective(const uint32_t* cv, uint32_t i0, uint32_t i1, const float* c
 // positions (12 KB) stay in L1 while its runs stream through once.
 void evaluate_tiles(const ClipNode& node, const float* weights, const float* c0, const float* c1, float blend,
                     float amount, float* acc) {
-  const NodeLayout& layout = node.layout();
+  const NodeLayout& layout = node_layout(node);
   const float* neutral = node.positions().data();
   const float* negligible = layout.target_negligible_weight.data();
   const size_t vertex_count = node.vertex_count();

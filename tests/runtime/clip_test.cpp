@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 
+#include "node_layout.h"  // runtime/src (oris_runtime_internal): the derived layout
 #include "oris/runtime/clip.h"
 #include "runtime_test_clips.h"
 
@@ -77,7 +78,7 @@ TEST(RuntimeClip, LayoutReproducesEveryTargetEntryWithinTheQuantizationBound) {
   const auto clip = Clip::create(testing::two_node_clip_data(), &error);
   ASSERT_TRUE(clip);
   const ClipNode& node = clip->node(1);
-  const NodeLayout& layout = node.layout();
+  const NodeLayout& layout = node_layout(node);
   const MorphTargets& t = node.targets();
   ASSERT_EQ(layout.target_max_error_m.size(), t.count());
   EXPECT_FALSE(layout.runs.empty());
@@ -150,7 +151,7 @@ TEST(RuntimeClip, LayoutPicksInt8Int16OrFloatRunsWithinTheBound) {
   std::string error;
   const auto clip = Clip::create(std::move(data), &error);
   ASSERT_TRUE(clip) << error;
-  const NodeLayout& layout = clip->node(0).layout();
+  const NodeLayout& layout = node_layout(clip->node(0));
   const double bound = 8e-3 / 65534 * (1 + 1e-6);
   EXPECT_NEAR(layout.target_max_error_m[0], 8e-3 / 65534, 1e-12);
   struct Kind {

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <vector>
 
+#include "node_layout.h"  // runtime/src (oris_runtime_internal): the moving triangles
 #include "oris/runtime/apply_overrides_job.h"
 #include "oris/runtime/decode_correctives_job.h"
 #include "oris/runtime/evaluate_normals_job.h"
@@ -136,7 +137,7 @@ TEST(RuntimeEvaluate, NormalsOfAKnownMeshAreAreaWeighted) {
   data.nodes.push_back(node);
   const auto clip = make_clip(std::move(data));
   const ClipNode& n = clip->node(0);
-  EXPECT_EQ(n.layout().moving_triangle_count(), 1u);  // only A moves
+  EXPECT_EQ(node_layout(n).moving_triangle_count(), 1u);  // only A moves
 
   for (float w : {0.0f, 1.0f}) {
     std::vector<float> positions(18), normals(18);

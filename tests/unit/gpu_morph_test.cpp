@@ -116,8 +116,8 @@ void compare_node(const char* node_name, const Case& c, Worst* worst) {
                  dn_player = max_abs_difference(cpu_n, gpu_n);
     EXPECT_LE(dp, 1e-5 * size) << node_name << " " << c.name << " sample " << sample;
     EXPECT_LE(dn, 1e-4) << node_name << " " << c.name << " sample " << sample;
-    // Against the Player's normals the positions' difference (the CPU may round the deltas: clip.h
-    // NodeLayout) is amplified on the smallest triangles; still a fraction of a degree.
+    // Against the Player's normals the positions' difference (the CPU may round the deltas:
+    // runtime/src/node_layout.h) is amplified on the smallest triangles; still a fraction of a degree.
     EXPECT_LE(dn_player, 5e-3) << node_name << " " << c.name << " sample " << sample;
     worst->position = std::max(worst->position, dp / size);
     worst->normal = std::max(worst->normal, dn);

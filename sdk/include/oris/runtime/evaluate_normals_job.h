@@ -1,13 +1,15 @@
 // Vertex normals of a node's deformed mesh: per vertex the sum of its triangles' (p1 - p0) x (p2 - p0)
 // (area-weighted face normals), normalized; (0, 0, 1) where that sum is zero. Only the vertices whose
-// normal can change (NodeLayout::normal_vertices) are recomputed: each starts from the precomputed sum
-// of its static triangles, the moving triangles (paired into quads, in mesh order) add their face normal to their three
-// corners, then those vertices are normalized into the output; the rest get the neutral normal. The sums
-// accumulate in the scratch when it has 4 x #V floats (16-byte lanes: the fast path), in the output when it is empty;
+// normal can change (a corner of a triangle that a target or the corrective moves) are recomputed:
+// each starts from the precomputed sum of its static triangles, the moving triangles (paired into
+// quads, in mesh order) add their face normal to their three corners, then those vertices are
+// normalized into the output; the rest get the clip's neutral normal. The sums accumulate in the
+// scratch when it has 4 x #V floats (16-byte lanes: the fast path), in the output when it is empty;
 // both give the same bits.
 // Float arithmetic; on x86 CPUs with AVX2 + FMA (or AVX-512) an AVX2 (AVX-512) build picked at run
 // time (the last bit can differ from CPUs without FMA, never between threads or calls of one process).
-// No allocation; safe to run concurrently on one clip.
+// No allocation; safe to run concurrently on one clip. Invalid inputs: Run() returns false and writes
+// nothing.
 #pragma once
 
 #include "oris/runtime/clip.h"

@@ -2,16 +2,15 @@
 //   p = neutral + sum_k w_k target_k + corrective_amount x c,
 //   c = (1 - corrective_blend) x corrective0 + corrective_blend x corrective1 on the #C corrective vertices
 // (decode_correctives_job.h: the two neighbouring frames; the blend is fused here so nothing is copied).
-// The targets are their quantized runs (NodeLayout): target k adds w_k x its deltas within
-// |w_k| x NodeLayout::target_max_error_m[k] (min(its largest |delta component|, 8 mm) / 65534, at
-// most 0.122 um) per component, and the entries the layout leaves out move no vertex by more than
-// max |w_k| x 1 um (NodeLayout::kLeftOutBudgetM) in all.
-// Targets whose |w_k| x largest |component| is under that bound are skipped
-// (NodeLayout::target_negligible_weight); the rest are multiply-adds over contiguous runs, evaluated a
-// tile of NodeLayout::kTileVertices vertices at a time. Float arithmetic; on x86 CPUs with AVX2 + FMA
-// (AVX-512 CPUs too) each 8-float block is one fused multiply-add, picked at run time (the last bit can
-// differ from CPUs without FMA, never between threads or calls of one process). No allocation; safe
-// to run concurrently on one clip.
+// Accuracy: the clip stores each target's deltas quantized (int16, int8 or float codes with a scale per
+// run of vertices), so target k adds w_k x its deltas within |w_k| x min(its largest |delta component|,
+// 8 mm) / 65534 (at most 0.122 um) per component, plus float rounding; the smallest entries at a vertex,
+// whose largest |components| add up to at most 1 um, are left out, moving no vertex by more than
+// max |w_k| x 1 um in all. A target whose |w_k| x largest |component| is under its bound is skipped.
+// Float arithmetic; on x86 CPUs with AVX2 + FMA (AVX-512 CPUs too) each 8-float block is one fused
+// multiply-add, picked at run time (the last bit can differ from CPUs without FMA, never between
+// threads or calls of one process). Positions in metres. No allocation; safe to run concurrently on one
+// clip. Invalid inputs: Run() returns false and writes nothing.
 #pragma once
 
 #include "oris/runtime/clip.h"
