@@ -44,7 +44,9 @@
 #include "oris/runtime/player.h"
 #include "oris/runtime/sample_weights_job.h"
 
-#include "node_layout.h"  // runtime/src (oris_runtime_internal): the layout's sizes for the counters
+// runtime/src (oris_runtime_internal): the synthetic stream's writer, the layout's sizes for the counters
+#include "corrective_stream_writer.h"
+#include "node_layout.h"
 
 namespace {
 

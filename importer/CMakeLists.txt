@@ -2,7 +2,9 @@
 file(GLOB ORIS_IMPORTER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(oris_importer STATIC ${ORIS_IMPORTER_SOURCES})
 target_include_directories(oris_importer PUBLIC include)
-target_link_libraries(oris_importer PUBLIC Eigen3::Eigen oris_runtime oris_gltf PRIVATE nlohmann_json::nlohmann_json)
+# oris_runtime_internal (private): the corrective encoder writes its streams with the runtime's writer.
+target_link_libraries(oris_importer PUBLIC Eigen3::Eigen oris_runtime oris_gltf PRIVATE oris_runtime_internal
+                      nlohmann_json::nlohmann_json)
 
 # oris_render_camera: the pinhole camera math of oris_render (oris/render/camera.h), no GL, for programs
 # that bring their own GL context (samples/viewer's Solver QA view).

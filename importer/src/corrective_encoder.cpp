@@ -24,6 +24,7 @@
 #include <thread>
 #include <utility>
 
+#include "corrective_stream_writer.h"  // runtime/src (oris_runtime_internal): build_corrective_stream
 #include "oris/corrective_stream.h"
 
 namespace oris {

@@ -1,4 +1,5 @@
-// The exact corrective stream's decoder (layout: sdk/include/oris/corrective_stream.h).
+// The exact corrective stream's decoder (layout: sdk/include/oris/corrective_stream.h) and its writer
+// (corrective_stream_writer.h, the encoder's side).
 #include "oris/corrective_stream.h"
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <string>
 #include <type_traits>
 
+#include "corrective_stream_writer.h"
 #include "simd_dispatch.h"
 
 namespace oris {

@@ -5,7 +5,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 set(ORIS_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_executable(oris_fuzz_corrective_stream corrective_stream_fuzz.cpp ${PROJECT_SOURCE_DIR}/runtime/src/corrective_stream.cpp)
-target_include_directories(oris_fuzz_corrective_stream PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)
+target_include_directories(oris_fuzz_corrective_stream PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include ${PROJECT_SOURCE_DIR}/runtime/src)
 target_compile_options(oris_fuzz_corrective_stream PRIVATE ${ORIS_FUZZ_FLAGS})
 target_link_options(oris_fuzz_corrective_stream PRIVATE ${ORIS_FUZZ_FLAGS})
 
@@ -14,7 +14,7 @@ target_link_options(oris_fuzz_corrective_stream PRIVATE ${ORIS_FUZZ_FLAGS})
 file(GLOB ORIS_FUZZ_LOAD_CLIP_SOURCES ${PROJECT_SOURCE_DIR}/runtime/src/*.cpp ${PROJECT_SOURCE_DIR}/runtime/gltf/src/*.cpp
      ${PROJECT_SOURCE_DIR}/runtime/loader/src/*.cpp)
 add_executable(oris_fuzz_load_clip load_clip_fuzz.cpp ${ORIS_FUZZ_LOAD_CLIP_SOURCES})
-target_include_directories(oris_fuzz_load_clip PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include
+target_include_directories(oris_fuzz_load_clip PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include ${PROJECT_SOURCE_DIR}/runtime/src
                            ${PROJECT_SOURCE_DIR}/runtime/gltf/include ${PROJECT_SOURCE_DIR}/runtime/loader/include)
 target_compile_definitions(oris_fuzz_load_clip PRIVATE ORIS_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(oris_fuzz_load_clip PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "corrective_stream_writer.h"  // runtime/src (oris_runtime_internal)
 #include "oris/corrective_stream.h"
 
 namespace oris::fuzz {

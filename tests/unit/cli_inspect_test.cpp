@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "corrective_stream_writer.h"  // runtime/src (oris_runtime_internal)
 #include "oris/corrective_stream.h"
 #include "oris/gltf/clip.h"
 #include "run_oris.h"

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "byte_corruption.h"
+#include "corrective_stream_writer.h"  // runtime/src (oris_runtime_internal)
 #include "oris/corrective_stream.h"
 
 namespace {

@@ -1,5 +1,6 @@
 // oris::CorrectiveStream (sdk/include/oris/corrective_stream.h): known answers worked out by hand from the
 // layout's formula, rejection of each malformed field by name, truncations and random byte edits.
+#include "corrective_stream_writer.h"  // runtime/src (oris_runtime_internal)
 #include "oris/corrective_stream.h"
 
 #include <gtest/gtest.h>

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "byte_corruption.h"
+#include "corrective_stream_writer.h"  // runtime/src (oris_runtime_internal)
 #include "oris/corrective_stream.h"
 #include "oris/gltf/clip.h"
 #include "oris/loader/load_clip.h"

@@ -1,7 +1,8 @@
 // The exact corrective stream of a performance clip: per-frame corrective deltas compressed with a
 // per-shot PCA basis plus a sparse residual whose rounding bounds every vertex's error (codec
 // "pca_residual" of the clip's ORIS_corrective_deltas extension). This is the runtime's decoder:
-// standard library only, no allocation after parse, safe on corrupt or hostile bytes.
+// standard library only, no allocation after parse, safe on corrupt or hostile bytes. (The writer the
+// importer's encoder uses is private to the runtime: runtime/src/corrective_stream_writer.h.)
 //
 // Byte layout, version 1, little-endian, sections packed in this order with no padding:
 //   header (32 bytes)
@@ -83,18 +84,5 @@ class CorrectiveStream {
   std::vector<uint8_t> residual_;      // residual_bytes
   std::vector<uint32_t> entries_;      // F: residual entries per frame (from parse)
 };
-
-// Builds stream bytes from their parts (the encoder's last step; also used by tests and the fuzzer's
-// seed corpus). Does not validate: parse() the result to check it. basis16 / basis8 column-major.
-std::string build_corrective_stream(uint32_t frame_count, uint32_t vertex_count, uint32_t int16_columns,
-                                    float grid_step_m, const std::vector<float>& mean,
-                                    const std::vector<float>& column_scale, const std::vector<int16_t>& basis16,
-                                    const std::vector<int8_t>& basis8, const std::vector<float>& coefficients,
-                                    const std::vector<uint32_t>& residual_offsets,
-                                    const std::vector<uint8_t>& residual);
-
-// Appends one frame's residual entries (the layout above) for the rounded residual q (C x 3 integers,
-// row-major): only vertices with a non-zero q are written. Returns the number of entries.
-uint32_t append_frame_residual(const std::vector<int32_t>& q, std::vector<uint8_t>& residual);
 
 }  // namespace oris
