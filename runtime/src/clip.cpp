@@ -42,6 +42,19 @@ std::string check_increasing(const uint32_t* indices, size_t count, size_t limit
   return "";
 }
 
+// "STEP", "LINEAR", "CUBICSPLINE".
+const char* interpolation_name(Interpolation interpolation) {
+  switch (interpolation) {
+    case Interpolation::kStep:
+      return "STEP";
+    case Interpolation::kLinear:
+      return "LINEAR";
+    case Interpolation::kCubicSpline:
+      return "CUBICSPLINE";
+  }
+  return "?";
+}
+
 std::string validate_track(const WeightTrack& track, size_t targets) {
   if (track.times.empty()) return "weights.times: expected at least one key";
   size_t bad = 0;
@@ -398,18 +411,6 @@ NodeLayout derive_layout(const NodeData& node) {
 }
 }  // namespace
 
-const char* interpolation_name(Interpolation interpolation) {
-  switch (interpolation) {
-    case Interpolation::kStep:
-      return "STEP";
-    case Interpolation::kLinear:
-      return "LINEAR";
-    case Interpolation::kCubicSpline:
-      return "CUBICSPLINE";
-  }
-  return "?";
-}
-
 MorphTargets sparse_morph_targets(std::vector<std::string> names, const std::vector<std::vector<float>>& dense) {
   MorphTargets t;
   t.names = std::move(names);
@@ -434,6 +435,9 @@ int ClipNode::find_target(const std::string& name) const {
   return -1;
 }
 
+namespace {
+
+// The checks of Clip::create: "" when `data` is valid, else what is wrong.
 std::string validate_clip_data(const ClipData& data) {
   if (!std::isfinite(data.fps) || !(data.fps > 0)) return "fps: expected a finite rate > 0";
   if (data.frame_count < 1) return "frame_count: expected at least 1 sample, got " + std::to_string(data.frame_count);
@@ -450,6 +454,8 @@ std::string validate_clip_data(const ClipData& data) {
   }
   return "";
 }
+
+}  // namespace
 
 std::shared_ptr<const Clip> Clip::create(ClipData data, std::string* error) {
   const std::string problem = validate_clip_data(data);

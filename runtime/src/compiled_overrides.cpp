@@ -19,13 +19,6 @@ std::string list(const std::vector<std::string>& names) {
 
 }  // namespace
 
-double override_ramp(const CompiledOverride& o, double frame) {
-  if (!o.ramped) return 1.0;
-  const double in = (frame - (o.first_frame - 1.0)) / (o.fade_in + 1.0);
-  const double out = ((o.last_frame + 1.0) - frame) / (o.fade_out + 1.0);
-  return std::clamp(std::min(in, out), 0.0, 1.0);
-}
-
 bool compile_overrides(const Overrides& overrides, const std::string& node_name,
                        const std::vector<std::string>& node_names, const std::vector<std::string>& target_names,
                        int first_frame, int last_frame, CompiledOverrides* out, std::string* error) {

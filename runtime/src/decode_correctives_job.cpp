@@ -6,6 +6,10 @@
 
 namespace oris::runtime {
 
+namespace {
+
+// Frame `frame`'s #C x 3 deltas into out (raw: copied; stream: decoded). False when out of range or the
+// node has no correctives.
 bool decode_corrective_frame(const NodeCorrectives& correctives, int frame, float* out) {
   if (!correctives.present() || frame < 0 || !out) return false;
   if (!correctives.raw.empty()) {
@@ -16,6 +20,8 @@ bool decode_corrective_frame(const NodeCorrectives& correctives, int frame, floa
   }
   return correctives.stream.decode_frame(frame, out);
 }
+
+}  // namespace
 
 bool DecodeCorrectivesJob::Validate() const {
   if (!node || !node->correctives().present() || frame_count < 1 || !std::isfinite(sample)) return false;

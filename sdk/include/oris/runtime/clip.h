@@ -22,7 +22,6 @@ namespace oris::runtime {
 
 // glTF 2.0 animation sampler interpolation.
 enum class Interpolation { kStep, kLinear, kCubicSpline };
-const char* interpolation_name(Interpolation interpolation);  // "STEP", "LINEAR", "CUBICSPLINE"
 
 // A glTF 2.0 sampler on a node's "weights" path, #K keys of #T weights.
 struct WeightTrack {
@@ -102,8 +101,10 @@ class ClipNode {
 
 class Clip {
  public:
-  // Validates `data` (validate_clip_data) and derives each node's layout. Returns null and sets
-  // *error (when not null) to what is wrong, naming the node and field, on bad data.
+  // Validates `data` (every constraint stated on ClipData and its parts) and derives each node's layout.
+  // Returns null and sets *error (when not null) to what is wrong, naming the node and field, on bad
+  // data, e.g. "nodes[1] (creature): targets.vertices[812]: 9000 >= vertex count 8024" or
+  // "nodes[0] (actor): correctives.stream: 240 frames, expected frame_count 300".
   static std::shared_ptr<const Clip> create(ClipData data, std::string* error);
 
   double fps() const { return fps_; }
@@ -130,10 +131,5 @@ class Clip {
   int time_origin_frame_ = 0, start_frame_ = 0, frame_count_ = 0;
   std::vector<ClipNode> nodes_;
 };
-
-// The checks of Clip::create: "" when `data` is valid, else what is wrong, e.g.
-// "nodes[1] (creature): targets.vertices[812]: 9000 >= vertex count 8024" or
-// "nodes[0] (actor): correctives.stream: 240 frames, expected frame_count 300".
-std::string validate_clip_data(const ClipData& data);
 
 }  // namespace oris::runtime

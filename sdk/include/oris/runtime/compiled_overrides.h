@@ -41,9 +41,6 @@ struct CompiledOverrides {
   size_t target_count = 0;                  // #T of the node compiled against
 };
 
-// ramp(f) above (1 when !o.ramped).
-double override_ramp(const CompiledOverride& o, double frame);
-
 // Compiles `overrides` for the node called `node_name`: layers whose node is empty or `node_name`
 // apply. Every layer's node must be empty or one of `node_names`, every applying override's target
 // one of `target_names`; values and amounts finite, fades >= 0, frames first <= last,

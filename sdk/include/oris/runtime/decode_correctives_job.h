@@ -14,10 +14,6 @@
 
 namespace oris::runtime {
 
-// Frame `frame`'s #C x 3 deltas into out (raw: copied; stream: decoded). False when out of range or the
-// node has no correctives.
-bool decode_corrective_frame(const NodeCorrectives& correctives, int frame, float* out);
-
 struct DecodeCorrectivesJob {
   const ClipNode* node = nullptr;  // a node with correctives
   int frame_count = 0;             // the clip's frame_count
