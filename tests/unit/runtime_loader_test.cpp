@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "byte_corruption.h"
+#include "glb_parts.h"
 #include "corrective_stream_writer.h"  // runtime/src (oris_runtime_internal)
 #include "oris/corrective_stream.h"
 #include "oris/gltf/clip.h"
@@ -223,6 +224,32 @@ TEST(RuntimeLoaderErrors, MissingFileAndBadBytesNameTheFile) {
     EXPECT_NE(std::string(e.what()).find("garbage.glb"), std::string::npos) << e.what();
   }
   std::filesystem::remove_all(dir);
+}
+
+// load_clip.h: a STEP weights sampler loads as the LINEAR track on the same keys; CUBICSPLINE is refused,
+// the error naming the sampler's interpolation.
+TEST(RuntimeLoaderErrors, StepLoadsAsLinearAndCubicSplineIsRefused) {
+  const std::string glb = oris::gltf::encode_clip_glb(test_clip("raw"));
+  const auto with_interpolation = [&](const char* interpolation) {
+    oris::test::GlbParts parts = oris::test::split_glb(glb);
+    for (auto& animation : parts.doc["animations"])
+      for (auto& sampler : animation["samplers"]) sampler["interpolation"] = interpolation;
+    return oris::test::join_glb(parts);
+  };
+  const auto linear = oris::loader::load_clip_from_memory(glb, "linear.glb");
+  const auto step = oris::loader::load_clip_from_memory(with_interpolation("STEP"), "step.glb");
+  EXPECT_EQ(step->node(0).weights().interpolation, oris::runtime::Interpolation::kLinear);
+  EXPECT_EQ(step->node(0).weights().times, linear->node(0).weights().times);
+  EXPECT_EQ(step->node(0).weights().values, linear->node(0).weights().values);
+  try {
+    oris::loader::load_clip_from_memory(with_interpolation("CUBICSPLINE"), "cubic.glb");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("cubic.glb"), std::string::npos) << what;
+    EXPECT_NE(what.find(".interpolation"), std::string::npos) << what;
+    EXPECT_NE(what.find("CUBICSPLINE"), std::string::npos) << what;
+  }
 }
 
 }  // namespace
