@@ -2,7 +2,7 @@
 file(GLOB ORIS_RUNTIME_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(oris_runtime STATIC ${ORIS_RUNTIME_SOURCES})
 target_include_directories(oris_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/sdk/include> $<INSTALL_INTERFACE:include>)
-set_target_properties(oris_runtime PROPERTIES CXX_STANDARD 17)  # engines link it: C++17, as issue 6 asks
+set_target_properties(oris_runtime PROPERTIES CXX_STANDARD 17)  # engines link it: C++17
 target_compile_definitions(oris_runtime PRIVATE ORIS_VERSION_STRING="${PROJECT_VERSION}")
 # Lets the normals' sqrt and select vectorize (the runtime never reads errno or FP exception flags;
 # IEEE results are unchanged).

@@ -7,7 +7,10 @@
 //
 // Time: sample i (0 <= i < frame_count) is at time (start_frame + i - time_origin_frame) / fps seconds,
 // capture frame start_frame + i. The weight track keeps its own key times (any glTF sampler); the
-// correctives are per sample. Everything is in metres. C++17, standard library only.
+// correctives are per sample. Everything is in metres.
+// Threads: a created clip never changes, so any number of threads read it (and play its nodes) at once.
+// Errors: Clip::create returns null with a message naming the node and field. C++17, standard library
+// only.
 #pragma once
 
 #include <cstddef>

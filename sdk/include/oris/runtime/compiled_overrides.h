@@ -14,7 +14,8 @@
 // clip baked with the override and played with LINEAR weights ramps the same way), so an override
 // with no fade still eases over the one frame interval around its ends at fractional times. With no
 // frames and no fade an override applies at `amount` everywhere.
-// C++17, standard library only.
+// compile_overrides allocates and reports a bad override by returning false with a message; the result
+// is plain data that any number of ApplyOverridesJobs read at once. C++17, standard library only.
 #pragma once
 
 #include <cstdint>

@@ -17,7 +17,8 @@
 //                     and the element buffer of the draw).
 // Per frame: the active targets (8 bytes each: index, weight; a buffer texture RG32UI, the weight's
 // bits as uint) and the corrective (#C x 3 float32, already blended and scaled; a buffer texture R32F).
-// C++17, standard library only.
+// build_gpu_morph_layout allocates (once per node); gpu_active_targets allocates nothing; both read the
+// shared clip only, so any thread may call them. C++17, standard library only.
 #pragma once
 
 #include <cstddef>

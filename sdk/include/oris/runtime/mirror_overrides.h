@@ -1,5 +1,6 @@
 // Mirroring animator overrides between the face's sides: a target named X_L has its mirror X_R and
-// X_R has X_L; a name without the _L / _R suffix (jawOpen) is its own mirror. C++17, std only.
+// X_R has X_L; a name without the _L / _R suffix (jawOpen) is its own mirror. Pure functions of plain
+// values (any thread; they allocate, never fail). C++17, standard library only.
 #pragma once
 
 #include <string>
