@@ -215,7 +215,7 @@ void split_portable(Document& doc, size_t node, size_t mesh_index, const std::st
   const json* pc = mesh_extras && mesh_extras->is_object() ? Document::member(*mesh_extras, "oris_portable_correctives")
                                                            : nullptr;
   std::string path = mpath + ".extras.oris_portable_correctives";
-  if (!pc && node == 0) {  // nodes[0]: issue 5's place, the root extras
+  if (!pc && node == 0) {  // nodes[0]: the one-node clip's place, the root extras
     path = "extras.oris_clip.portable_correctives";
     const json* info = Document::member(*Document::member(doc.root(), "extras"), "oris_clip");
     pc = Document::member(*info, "portable_correctives");

@@ -261,7 +261,7 @@ std::string encode_clip_glb(const Clip& clip) {
   for (size_t k = 0; k < node_count; ++k) bytes += node_bytes(clip.node(k), frames);
   builder.reserve(bytes);  // one allocation, no regrowth
 
-  // Issue 5's order for node 0 (its mesh, the shared times, its weights, its correctives), then each
+  // The one-node clip's order for node 0 (its mesh, the shared times, its weights, its correctives), then each
   // further node's mesh, weights and correctives.
   json accessors = json::array(), meshes = json::array(), nodes = json::array(), channels = json::array(),
        samplers = json::array(), scene_nodes = json::array();

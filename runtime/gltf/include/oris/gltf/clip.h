@@ -1,7 +1,7 @@
 // The performance clip: one .glb holding one or more animated mesh nodes ("actor", and "creature" once
 // `oris retarget` has run), each with its blendshapes as morph targets, its solved weights in the one
-// glTF animation "performance", and its per-frame correctives (spec: issue 5's layout; issue 7 added
-// the further nodes). Every node shares the clip's timing (fps, frames).
+// glTF animation "performance", and its per-frame correctives (the layout below; the nodes after the
+// first come from `oris retarget`). Every node shares the clip's timing (fps, frames).
 //
 // Layout written by encode_clip_glb, for node k (k = 0 the actor, then Clip::more_nodes in order):
 //   - nodes[k] named node_name with mesh meshes[k] of the same name: the neutral POSITION, NORMAL and
@@ -14,8 +14,8 @@
 //     shapes, named "oris_corrective_offset", "oris_corrective_000", ...; their weights follow the
 //     shapes' in the same sampler output (the offset's is always 1, the others in [0, 1]), so any glTF
 //     viewer plays the corrected performance; described by {"first_target": #shapes, "targets": 1 + P,
-//     "max_error_mm"} in extras.oris_clip.portable_correctives for nodes[0] (the one-node layout of
-//     issue 5, unchanged) and in meshes[k].extras.oris_portable_correctives for k >= 1;
+//     "max_error_mm"} in extras.oris_clip.portable_correctives for nodes[0] (where one-node clips
+//     have always had it) and in meshes[k].extras.oris_portable_correctives for k >= 1;
 //   - the exact correctives in the vendor extension ORIS_corrective_deltas on the node (listed in
 //     extensionsUsed, never in extensionsRequired): {"version": 1, "codec": "raw" | "pca_residual",
 //     "vertices": accessor (uint32 SCALAR, increasing), and for "raw" "deltas": accessor (float VEC3,
@@ -23,7 +23,7 @@
 //     sdk/include/oris/corrective_stream.h), "tolerance_mm", "max_error_mm"};
 //   - root extras.oris_clip: {"version", "fps", "time_origin_frame", "start_frame", "frame_count",
 //     "unit_m": 1, "provenance": <provenance_json>, "portable_correctives"?}.
-// A one-node clip is byte for byte what issue 5 wrote.
+// A one-node clip is byte for byte what the writer wrote before clips had more nodes.
 // Everything is in metres. Standard library only in this header.
 #pragma once
 
