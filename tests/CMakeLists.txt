@@ -17,16 +17,18 @@ set(ORIS_TEST_LAUNCHER ${CMAKE_COMMAND} -E env ${ORIS_TEST_ENV})
 file(GLOB ORIS_UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
 add_executable(oris_unit_tests ${ORIS_UNIT_TEST_SOURCES})
 target_include_directories(oris_unit_tests PRIVATE support)
-target_link_libraries(oris_unit_tests PRIVATE oris_cli_args oris_synth oris_importer oris_render oris_gltf oris_runtime_gltf nlohmann_json::nlohmann_json
-                      GTest::gtest GTest::gtest_main GTest::gmock)
+# oris_runtime_internal: the corrective stream's writer (runtime/src/corrective_stream_writer.h).
+target_link_libraries(oris_unit_tests PRIVATE oris_cli_args oris_synth oris_importer oris_render oris_gltf oris_runtime_gltf
+                      oris_runtime_internal nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main GTest::gmock)
 target_compile_definitions(oris_unit_tests PRIVATE ORIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_property(TARGET oris_unit_tests PROPERTY CROSSCOMPILING_EMULATOR ${ORIS_TEST_LAUNCHER})
 gtest_discover_tests(oris_unit_tests DISCOVERY_TIMEOUT 60)
 
-# Runtime tests: oris_runtime alone (what a game links), built as C++17 like it; no data.
+# Runtime tests: oris_runtime alone (what a game links, plus its private headers for the layout
+# checks: oris_runtime_internal), built as C++17 like it; no data.
 file(GLOB ORIS_RUNTIME_TEST_SOURCES CONFIGURE_DEPENDS runtime/*.cpp)
 add_executable(oris_runtime_tests ${ORIS_RUNTIME_TEST_SOURCES})
-target_link_libraries(oris_runtime_tests PRIVATE oris_runtime GTest::gtest GTest::gtest_main)
+target_link_libraries(oris_runtime_tests PRIVATE oris_runtime_internal GTest::gtest GTest::gtest_main)
 set_target_properties(oris_runtime_tests PROPERTIES CXX_STANDARD 17)
 gtest_discover_tests(oris_runtime_tests DISCOVERY_TIMEOUT 60)
 

@@ -1,4 +1,5 @@
-// The runtime clip: validation and the per-node evaluation layout (sdk/include/oris/runtime/clip.h).
+// The runtime clip: validation and the per-node evaluation layout (sdk/include/oris/runtime/clip.h,
+// node_layout.h).
 #include "oris/runtime/clip.h"
 
 #include <algorithm>
@@ -6,6 +7,8 @@
 #include <limits>
 #include <set>
 #include <sstream>
+
+#include "node_layout.h"
 
 namespace oris::runtime {
 
@@ -37,6 +40,19 @@ std::string check_increasing(const uint32_t* indices, size_t count, size_t limit
     if (i > 0 && indices[i] <= indices[i - 1]) return at + " not above the previous " + std::to_string(indices[i - 1]);
   }
   return "";
+}
+
+// "STEP", "LINEAR", "CUBICSPLINE".
+const char* interpolation_name(Interpolation interpolation) {
+  switch (interpolation) {
+    case Interpolation::kStep:
+      return "STEP";
+    case Interpolation::kLinear:
+      return "LINEAR";
+    case Interpolation::kCubicSpline:
+      return "CUBICSPLINE";
+  }
+  return "?";
 }
 
 std::string validate_track(const WeightTrack& track, size_t targets) {
@@ -395,18 +411,6 @@ NodeLayout derive_layout(const NodeData& node) {
 }
 }  // namespace
 
-const char* interpolation_name(Interpolation interpolation) {
-  switch (interpolation) {
-    case Interpolation::kStep:
-      return "STEP";
-    case Interpolation::kLinear:
-      return "LINEAR";
-    case Interpolation::kCubicSpline:
-      return "CUBICSPLINE";
-  }
-  return "?";
-}
-
 MorphTargets sparse_morph_targets(std::vector<std::string> names, const std::vector<std::vector<float>>& dense) {
   MorphTargets t;
   t.names = std::move(names);
@@ -422,6 +426,8 @@ MorphTargets sparse_morph_targets(std::vector<std::string> names, const std::vec
   return t;
 }
 
+const NodeLayout& node_layout(const ClipNode& node) { return *node.layout_; }
+
 int ClipNode::find_target(const std::string& name) const {
   const auto& names = data_.targets.names;
   for (size_t k = 0; k < names.size(); ++k)
@@ -429,6 +435,9 @@ int ClipNode::find_target(const std::string& name) const {
   return -1;
 }
 
+namespace {
+
+// The checks of Clip::create: "" when `data` is valid, else what is wrong.
 std::string validate_clip_data(const ClipData& data) {
   if (!std::isfinite(data.fps) || !(data.fps > 0)) return "fps: expected a finite rate > 0";
   if (data.frame_count < 1) return "frame_count: expected at least 1 sample, got " + std::to_string(data.frame_count);
@@ -446,6 +455,8 @@ std::string validate_clip_data(const ClipData& data) {
   return "";
 }
 
+}  // namespace
+
 std::shared_ptr<const Clip> Clip::create(ClipData data, std::string* error) {
   const std::string problem = validate_clip_data(data);
   if (!problem.empty()) {
@@ -459,7 +470,7 @@ std::shared_ptr<const Clip> Clip::create(ClipData data, std::string* error) {
   clip->frame_count_ = data.frame_count;
   clip->nodes_.resize(data.nodes.size());
   for (size_t n = 0; n < data.nodes.size(); ++n) {
-    clip->nodes_[n].layout_ = derive_layout(data.nodes[n]);
+    clip->nodes_[n].layout_ = std::make_shared<const NodeLayout>(derive_layout(data.nodes[n]));
     clip->nodes_[n].data_ = std::move(data.nodes[n]);
   }
   return clip;

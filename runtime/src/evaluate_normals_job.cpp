@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "float4.h"
+#include "node_layout.h"
 #include "simd_dispatch.h"
 
 namespace oris::runtime {
@@ -163,13 +164,12 @@ bool EvaluateNormalsJob::Validate() const {
   return positions.size() == vertex_count && positions.valid_for(3) && normals.size() == vertex_count &&
          normals.valid_for(3) &&
          static_cast<const void*>(positions.data()) != static_cast<const void*>(normals.data()) &&
-         (scratch.empty() || (scratch.data() && (scratch.size() == 4 * vertex_count ||
-                                                 scratch.size() == 3 * node->layout().moving_triangle_count())));
+         (scratch.empty() || (scratch.data() && scratch.size() == 4 * vertex_count));
 }
 
 bool EvaluateNormalsJob::Run() const {
   if (!Validate()) return false;
-  const NodeLayout& layout = node->layout();
+  const NodeLayout& layout = node_layout(*node);
   const float* neutral = layout.neutral_normals.data();
   const std::vector<uint32_t>& keep = layout.neutral_normal_runs;  // (first, count) pairs
   for (size_t r = 0; r + 1 < keep.size(); r += 2) {

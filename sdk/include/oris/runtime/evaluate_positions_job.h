@@ -1,11 +1,12 @@
 // A node's deformed positions into a caller buffer (#V x 3, metres):
 //   p = neutral + sum_k w_k target_k + corrective_amount x c,
 //   c = (1 - corrective_blend) x corrective0 + corrective_blend x corrective1 on the #C corrective vertices
-// (decode_correctives_job.h: the two neighbouring frames, blended here). Target k adds w_k x its deltas
-// within |w_k| x NodeLayout::target_max_error_m[k] per component; the entries the layout leaves out move
-// no vertex by more than max |w_k| x kLeftOutBudgetM. Float arithmetic; on x86 CPUs with AVX2 + FMA an
-// AVX2 (or AVX-512) build picked at run time (the last bit can differ from CPUs without FMA, never between
-// threads or calls of one process). No allocation; safe to run concurrently on one clip. Run() returns false.
+// (decode_correctives_job.h: the two neighbouring frames, blended here). Target k adds w_k x its
+// quantized deltas within |w_k| x min(its largest |component|, 8 mm) / 65534 per component; the smallest
+// entries at a vertex, at most 1 um together, are left out (at most max |w_k| x 1 um a vertex). Float
+// arithmetic; on x86 CPUs with AVX2 + FMA an AVX2 (or AVX-512) build picked at run time (the last bit can
+// differ from CPUs without FMA, never between threads or calls of one process). Metres. No allocation;
+// safe to run concurrently on one clip. Errors: Run() returns false and writes nothing.
 #pragma once
 
 #include "oris/runtime/clip.h"
