@@ -73,14 +73,10 @@ void write_demo_overrides(const std::string& path) {
   write_overrides(o, path);
 }
 
-}  // namespace
-
-int run_demo(int argc, char** argv) {
-  ArgParser args("oris demo", "Runs everything oris can do so far on the built-in procedural face rig.");
-  args.option("out", "DIR", "where to write the results", false, "oris-demo");
-  if (!args.parse(argc, argv)) return 0;
-  const fs::path out = args.get("out");
-  fs::create_directories(out);
+// Every file the demo writes, in --out.
+struct DemoPaths {
+  explicit DemoPaths(const fs::path& dir) : out(dir) {}
+  const fs::path out;
   const std::string glb = (out / "procedural.glb").string();
   const std::string rig = (out / "procedural.rig.json").string();
   const std::string front = (out / "procedural-annotation.png").string();
@@ -102,75 +98,104 @@ int run_demo(int argc, char** argv) {
   const std::string both = (out / "performance-creature.glb").string();
   const std::string creature_baked = (out / "creature-baked.pc2").string();
   const std::string overrides = (out / "overrides.json").string();
+};
 
-  if (int rc = run_step("build the procedural face rig", run_rig_procedural, {"procedural", "--out", glb})) return rc;
-  if (int rc = run_step("annotate it", run_rig_annotate, {"annotate", glb, "--preset", "procedural", "--out", rig}))
+// The procedural face rig, annotated, and its annotation rendered.
+int build_demo_rig(const DemoPaths& p) {
+  if (int rc = run_step("build the procedural face rig", run_rig_procedural, {"procedural", "--out", p.glb})) return rc;
+  if (int rc = run_step("annotate it", run_rig_annotate, {"annotate", p.glb, "--preset", "procedural", "--out", p.rig}))
     return rc;
-  if (int rc = run_step("render the annotation", run_rig_preview, {"preview", rig, "--out", front, "--view", "front"}))
+  if (int rc = run_step("render the annotation", run_rig_preview, {"preview", p.rig, "--out", p.front, "--view", "front"}))
     return rc;
-  if (int rc = run_step("render the mouth contours", run_rig_preview, {"preview", rig, "--out", mouth, "--view", "mouth"}))
+  if (int rc = run_step("render the mouth contours", run_rig_preview, {"preview", p.rig, "--out", p.mouth, "--view", "mouth"}))
     return rc;
+  return 0;
+}
+
+// A scripted performance, its synthetic capture, the solve and its error against the ground truth.
+int solve_demo_performance(const DemoPaths& p) {
   if (int rc = run_step("script a performance (blinks, smiles, speech, lip rolls)", run_synth,
-                        {"synth", "script", "--out", performance, "--frames", "90"}))
+                        {"synth", "script", "--out", p.performance, "--frames", "90"}))
     return rc;
   if (int rc = run_step("synthesize its capture through two helmet cameras", run_synth,
-                        {"synth", "--rig", rig, "--weights", performance, "--out", capture}))
+                        {"synth", "--rig", p.rig, "--weights", p.performance, "--out", p.capture}))
     return rc;
   if (int rc = run_step("solve it: blendshape fit with sliding contours, then Laplacian correctives", run_solve,
-                        {"solve", "--rig", rig, "--capture", capture + "/capture.json", "--out", clip, "--pc2", solved,
-                         "--report", report}))
+                        {"solve", "--rig", p.rig, "--capture", p.capture + "/capture.json", "--out", p.clip, "--pc2",
+                         p.solved, "--report", p.report}))
     return rc;
   if (int rc = run_step("measure the solve against the ground truth", run_eval,
-                        {"eval", "--rig", rig, "--truth", capture + "/truth.pc2", "--solved", solved, "--out", metrics,
-                         "--plot", plot}))
+                        {"eval", "--rig", p.rig, "--truth", p.capture + "/truth.pc2", "--solved", p.solved, "--out",
+                         p.metrics, "--plot", p.plot}))
     return rc;
-  if (int rc = run_step("what the clip holds", run_inspect, {"inspect", clip})) return rc;
+  return 0;
+}
+
+// The clip inspected, baked exactly and as a glTF viewer plays it, both against the solve.
+int bake_demo_clip(const DemoPaths& p) {
+  if (int rc = run_step("what the clip holds", run_inspect, {"inspect", p.clip})) return rc;
   if (int rc = run_step("bake the clip: blendshapes + exact (decoded) correctives", run_bake,
-                        {"bake", clip, "--node", "actor", "--pc2", baked}))
+                        {"bake", p.clip, "--node", "actor", "--pc2", p.baked}))
     return rc;
   if (int rc = run_step("the baked clip against the uncompressed solve (goal: max 0.1 mm)", run_eval,
-                        {"eval", "--rig", rig, "--truth", solved, "--solved", baked, "--out", bake_metrics}))
+                        {"eval", "--rig", p.rig, "--truth", p.solved, "--solved", p.baked, "--out", p.bake_metrics}))
     return rc;
   if (int rc = run_step("bake what a glTF viewer shows: morph targets only, portable correctives", run_bake,
-                        {"bake", clip, "--node", "actor", "--pc2", baked_portable, "--portable"}))
+                        {"bake", p.clip, "--node", "actor", "--pc2", p.baked_portable, "--portable"}))
     return rc;
   if (int rc = run_step("the viewer's version against the solve (goal: max 0.5 mm)", run_eval,
-                        {"eval", "--rig", rig, "--truth", solved, "--solved", baked_portable, "--out", portable_metrics}))
+                        {"eval", "--rig", p.rig, "--truth", p.solved, "--solved", p.baked_portable, "--out",
+                         p.portable_metrics}))
     return rc;
+  return 0;
+}
+
+// The creature sculpted and rendered, the clip retargeted onto it, inspected and baked.
+int retarget_demo_creature(const DemoPaths& p) {
   if (int rc = run_step("sculpt a wide-mouthed creature and deformation-transfer every shape onto it", run_rig_creature,
-                        {"creature", glb, "--preset", "wide-mouth", "--out", creature, "--rig-description", rig,
-                         "--out-rig-description", creature_rig}))
+                        {"creature", p.glb, "--preset", "wide-mouth", "--out", p.creature, "--rig-description", p.rig,
+                         "--out-rig-description", p.creature_rig}))
     return rc;
   if (int rc = run_step("render the creature", run_rig_preview,
-                        {"preview", creature_rig, "--out", creature_front, "--view", "front"}))
+                        {"preview", p.creature_rig, "--out", p.creature_front, "--view", "front"}))
     return rc;
   if (int rc = run_step("retarget the clip: weights copied, correctives transferred, lip-sync deformer", run_retarget,
-                        {"retarget", "--clip", clip, "--creature", creature, "--out", both, "--rig", rig}))
+                        {"retarget", "--clip", p.clip, "--creature", p.creature, "--out", p.both, "--rig", p.rig}))
     return rc;
-  if (int rc = run_step("what the retargeted clip holds (nodes actor and creature)", run_inspect, {"inspect", both}))
+  if (int rc = run_step("what the retargeted clip holds (nodes actor and creature)", run_inspect, {"inspect", p.both}))
     return rc;
   if (int rc = run_step("bake the creature through the runtime", run_bake,
-                        {"bake", both, "--node", "creature", "--pc2", creature_baked}))
+                        {"bake", p.both, "--node", "creature", "--pc2", p.creature_baked}))
     return rc;
+  return 0;
+}
+
+// Actor and creature rendered at two frames and two views, and the actor with animator overrides.
+int render_demo_frames(const DemoPaths& p) {
   // Frame 66 is mid-speech (the jaw open on a syllable), frame 36 mid-smile.
-  write_demo_overrides(overrides);
+  write_demo_overrides(p.overrides);
   for (const char* node : {"actor", "creature"})
     for (const char* frame : {"36", "66"})
       for (const char* view : {"front", "mouth"}) {
-        const std::string png = (out / (std::string(node) + "-" + frame + "-" + view + ".png")).string();
+        const std::string png = (p.out / (std::string(node) + "-" + frame + "-" + view + ".png")).string();
         const std::string title = std::string("render the ") + node + " at frame " + frame + ", " + view +
                                   " (runtime GPU path, OSMesa)";
         if (int rc = run_step(title.c_str(), run_render,
-                              {"render", both, "--node", node, "--frame", frame, "--camera", view, "--out", png,
+                              {"render", p.both, "--node", node, "--frame", frame, "--camera", view, "--out", png,
                                "--size", "384x384"}))
           return rc;
       }
   if (int rc = run_step("render the actor at frame 66 with animator overrides (jaw x 0.2 from frame 60, smile added)", run_render,
-                        {"render", both, "--node", "actor", "--frame", "66", "--camera", "front", "--overrides",
-                         overrides, "--out", (out / "actor-66-overrides.png").string(), "--size", "384x384"}))
+                        {"render", p.both, "--node", "actor", "--frame", "66", "--camera", "front", "--overrides",
+                         p.overrides, "--out", (p.out / "actor-66-overrides.png").string(), "--size", "384x384"}))
     return rc;
+  return 0;
+}
 
-  const std::string viewer_script = (out / "viewer-script.txt").string();
+// The viewer's screenshot at frame 66 from a scripted input: 0 when taken, -1 when this build has no
+// viewer, 1 when it failed or the script could not be written.
+int demo_viewer(const DemoPaths& p) {
+  const std::string viewer_script = (p.out / "viewer-script.txt").string();
   {
     std::ofstream script(viewer_script);  // the viewer's scripted input (samples/viewer/viewer_script.h)
     script << "view both\nselect jawOpen\n";
@@ -179,13 +204,15 @@ int run_demo(int argc, char** argv) {
       return 1;
     }
   }
-  const int viewer = run_viewer_step(
+  return run_viewer_step(
       "the viewer at frame 66, actor and creature, with the overrides (oris-viewer --screenshot, OSMesa)",
-      {both, "--overrides", overrides, "--frame", "66", "--script", viewer_script, "--screenshot",
-       (out / "viewer-66.png").string()});
-  if (viewer > 0) return viewer;
+      {p.both, "--overrides", p.overrides, "--frame", "66", "--script", viewer_script, "--screenshot",
+       (p.out / "viewer-66.png").string()});
+}
 
-  std::printf("\nDone. In %s:\n", out.string().c_str());
+// What the demo wrote, one line a file.
+void print_demo_contents(const DemoPaths& p, int viewer) {
+  std::printf("\nDone. In %s:\n", p.out.string().c_str());
   std::printf("  %-34s the procedural face rig (glTF 2.0, morph targets)\n", "procedural.glb");
   std::printf("  %-34s its rig description (markers, contours, corneas, border)\n", "procedural.rig.json");
   std::printf("  %-34s the annotation, front view\n", "procedural-annotation.png");
@@ -209,9 +236,30 @@ int run_demo(int argc, char** argv) {
   if (viewer == 0)
     std::printf("  %-34s the viewer's picture of frame 66 (panels included, viewer-script.txt); open it with\n"
                 "  %-34s oris-viewer %s --overrides %s\n",
-                "viewer-66.png", "", both.c_str(), overrides.c_str());
+                "viewer-66.png", "", p.both.c_str(), p.overrides.c_str());
   else
     std::printf("\nThis build has no viewer (samples/viewer needs GLFW, Dear ImGui and OSMesa).\n");
+}
+
+}  // namespace
+
+int run_demo(int argc, char** argv) {
+  ArgParser args("oris demo", "Runs everything oris can do so far on the built-in procedural face rig.");
+  args.option("out", "DIR", "where to write the results", false, "oris-demo");
+  if (!args.parse(argc, argv)) return 0;
+  const fs::path out = args.get("out");
+  fs::create_directories(out);
+  const DemoPaths paths(out);
+
+  if (int rc = build_demo_rig(paths)) return rc;
+  if (int rc = solve_demo_performance(paths)) return rc;
+  if (int rc = bake_demo_clip(paths)) return rc;
+  if (int rc = retarget_demo_creature(paths)) return rc;
+  if (int rc = render_demo_frames(paths)) return rc;
+  const int viewer = demo_viewer(paths);
+  if (viewer > 0) return viewer;
+
+  print_demo_contents(paths, viewer);
   return 0;
 }
 

@@ -98,13 +98,8 @@ std::pair<long, long> parse_frame_range(const std::string& text) {
   return {a, b};
 }
 
-}  // namespace
-
-int run_solve(int argc, char** argv) {
-  ArgParser args("oris solve",
-                 "The two-step solve of a capture on a rig (Bhat et al. 2013, section 4): a bounded blendshape fit to "
-                 "markers and sliding occluding contours, then a per-frame Laplacian-regularized corrective. Writes "
-                 "the performance clip.");
+// The options and flags of `oris solve`.
+void add_solve_options(ArgParser& args) {
   args.option("rig", "R.rig.json", "the rig description (its glb beside it)", true);
   args.option("capture", "C.json", "the capture (oris.capture)", true);
   args.option("out", "OUT.glb", "the performance clip to write", true);
@@ -138,22 +133,18 @@ int run_solve(int argc, char** argv) {
   args.option("threads", "N", "step-2 threads (the result does not depend on it)", false,
               std::to_string(std::max(1u, std::min(8u, std::thread::hardware_concurrency()))));
   args.flag("quiet", "no progress bar and no summary");
-  if (!args.parse(argc, argv)) return 0;
+}
 
-  const auto start = std::chrono::steady_clock::now();
-  InterruptWatch interrupt_watch;  // Ctrl-C or SIGTERM: stop between frames, write nothing, exit 130
-  const std::string rig_path = args.get("rig"), capture_path = args.get("capture"), out_path = args.get("out");
-  const bool quiet = args.has("quiet");
-  CommandFiles files("oris solve");
-  files.input("--rig", rig_path);
-  files.input("--capture", capture_path);
-  files.output("--out", out_path);
-  for (const char* flag : {"pc2", "weights-csv", "report"})
-    if (args.has(flag)) files.output(std::string("--") + flag, args.get(flag));
-  files.check();
-  std::optional<std::pair<long, long>> frame_range;
-  if (args.has("frames")) frame_range = parse_frame_range(args.get("frames"));
+// The solve's options from the command line, each checked in turn (bad usage names the flag), and
+// --pre-roll.
+struct SolveSettings {
   SolveOptions options;
+  long pre_roll = 0;
+};
+
+SolveSettings parse_solve_settings(const ArgParser& args) {
+  SolveSettings settings;
+  SolveOptions& options = settings.options;
   options.contours = !args.has("no-contours");
   options.fixed_contours = args.has("fixed-contours");
   options.correctives = !args.has("no-correctives");
@@ -163,8 +154,8 @@ int run_solve(int argc, char** argv) {
   const long threads = args.get_int("threads");
   if (threads < 1 || threads > 256) throw UsageError("oris solve: --threads must be in 1..256");
   options.threads = static_cast<int>(threads);
-  const long pre_roll = args.get_int("pre-roll");
-  if (pre_roll < 0) throw UsageError("oris solve: --pre-roll must be >= 0");
+  settings.pre_roll = args.get_int("pre-roll");
+  if (settings.pre_roll < 0) throw UsageError("oris solve: --pre-roll must be >= 0");
   auto weight = [&](const char* name) {
     const double w = args.get_double(name);
     if (w < 0.0) throw UsageError(std::string("oris solve: --") + name + " must be >= 0");
@@ -182,6 +173,155 @@ int run_solve(int argc, char** argv) {
   if (options.correctives && options.corrective.laplacian <= 0.0)
     throw UsageError("oris solve: --laplacian-weight must be > 0 (it makes the corrective unique)");
   if (args.has("exclude-shapes")) options.exclude_shapes = split_names(args.get("exclude-shapes"));
+  return settings;
+}
+
+// Checks every frame of the capture (against the rig too) before anything is solved, then rewinds it.
+void check_capture_frames(CaptureReader& frames, const RigDescription& desc, const std::string& capture_path) {
+  CaptureFrame frame;
+  while (frames.next(frame)) {
+    validate_capture_frame_against_rig(frame, frames.frames_read() - 1, desc, capture_path);
+    if (frames.frames_read() % 256 == 0) throw_if_interrupted("oris solve", "while reading the capture");
+  }
+  frames.rewind();
+}
+
+// The frames written (first..last, the whole capture or --frames A-B) and the first frame solved
+// (pre-roll frames before `first` are solved, not written).
+struct SolveSpan {
+  int first = 0, last = 0;
+  int solve_from = 0;
+  int frame_count = 0;
+};
+
+SolveSpan solve_span(const Capture& capture, const std::optional<std::pair<long, long>>& frame_range, long pre_roll,
+                     const ArgParser& args, const std::string& capture_path) {
+  int first = capture.first_frame, last = capture.first_frame + capture.frame_count - 1;
+  if (frame_range) {
+    const auto [a, b] = *frame_range;
+    if (a < first || b > last)
+      throw UsageError("oris solve: --frames " + args.get("frames") + " is outside the capture's frames " +
+                       std::to_string(first) + ".." + std::to_string(last) + " (" + capture_path + ")");
+    first = static_cast<int>(a);
+    last = static_cast<int>(b);
+  }
+  SolveSpan span;
+  span.first = first;
+  span.last = last;
+  span.solve_from = static_cast<int>(std::max<long>(capture.first_frame, first - pre_roll));
+  span.frame_count = last - first + 1;
+  return span;
+}
+
+// The performance clip before its frames: the rig's mesh in metres, the timing, room for the weights.
+gltf::Clip clip_header(const BlendshapeRig& rig, const RigDescription& desc, const std::string& rig_path,
+                       const Capture& capture, const SolveSpan& span, size_t shapes) {
+  gltf::Clip clip;
+  clip.mesh = rig_gltf_mesh(rig, desc.unit_m, "actor", rig_path);  // metres
+  clip.mesh.unit_m = 1.0;
+  clip.fps = capture.fps;
+  clip.time_origin_frame = capture.first_frame;
+  clip.start_frame = span.first;
+  clip.frame_count = span.frame_count;
+  clip.weights.reserve(static_cast<size_t>(span.frame_count) * shapes);
+  return clip;
+}
+
+// Where every emitted frame goes: its weights into the table and the clip, its corrective into the spill
+// file, its mesh into the PC2, its line into the report.
+struct FrameSink {
+  WeightsTable& table;
+  gltf::Clip& clip;
+  CorrectiveSpillFile* spill;  // every emitted frame's corrective, #C x 3 floats, metres
+  std::vector<float>& spill_frame;
+  Pc2Writer* pc2;
+  SolveReport& report;
+  const RigDescription& desc;
+  size_t shapes;
+
+  void add(FrameSolve& f) {
+    const auto row = static_cast<Eigen::Index>(table.frames.size());
+    table.frames.push_back(f.frame);
+    table.values.row(row) = f.weights.transpose();
+    for (size_t s = 0; s < shapes; ++s) clip.weights.push_back(static_cast<float>(f.weights[static_cast<Eigen::Index>(s)]));
+    if (spill) {
+      for (Eigen::Index i = 0; i < f.corrective.rows(); ++i)
+        for (int c = 0; c < 3; ++c)
+          spill_frame[static_cast<size_t>(i) * 3 + static_cast<size_t>(c)] =
+              static_cast<float>(f.corrective(i, c) * desc.unit_m);
+      spill->append(spill_frame.data());
+    }
+    if (pc2) pc2->add_sample(f.mesh, desc.unit_m);
+    report.add(f);
+  }
+};
+
+// For the interrupted message: the last frame solved.
+std::string solved_text(int last_done) {
+  return last_done < 0 ? std::string("no frame was solved") : "the last frame solved was " + std::to_string(last_done);
+}
+
+// Solves span.solve_from..span.last, reading the capture frame by frame, and hands each emitted frame
+// to the sink; `last_done` follows the last frame solved.
+void solve_frames(ShotSolver& solver, CaptureReader& frames, const SolveSpan& span, bool quiet, FrameSink& sink,
+                  int& last_done) {
+  Progress progress("solve", span.last - span.solve_from + 1, quiet);
+  ShotState state;
+  CaptureFrame pending;  // the next listed frame not yet handed to the solver
+  bool have_pending = frames.next(pending);
+  const auto listed_frame = [&](int number) -> const CaptureFrame* {
+    while (have_pending && pending.frame < number) have_pending = frames.next(pending);
+    return have_pending && pending.frame == number ? &pending : nullptr;
+  };
+  solver.solve(
+      span.solve_from, span.last, state,
+      [&](FrameSolve& f) {
+        sink.add(f);
+        progress.advance(1);
+        last_done = f.frame;
+        throw_if_interrupted("oris solve", solved_text(last_done));
+      },
+      span.first, listed_frame);
+  progress.advance(span.first - span.solve_from);
+}
+
+// Encodes the spilled correctives into the clip and records the result and the options in the report.
+void encode_correctives(gltf::Clip& clip, CorrectiveSpillFile& spill, const ClipCorrectiveOptions& codec,
+                        SolveReport& report) {
+  try {
+    spill.flush();
+    report.set_correctives(encode_clip_correctives(clip, spill, codec));
+  } catch (const std::invalid_argument& e) {  // options the encoder refuses for this shot
+    throw UsageError(std::string("oris solve: ") + e.what());
+  }
+  report.set_corrective_options(corrective_options_json(codec));
+}
+
+}  // namespace
+
+int run_solve(int argc, char** argv) {
+  ArgParser args("oris solve",
+                 "The two-step solve of a capture on a rig (Bhat et al. 2013, section 4): a bounded blendshape fit to "
+                 "markers and sliding occluding contours, then a per-frame Laplacian-regularized corrective. Writes "
+                 "the performance clip.");
+  add_solve_options(args);
+  if (!args.parse(argc, argv)) return 0;
+
+  const auto start = std::chrono::steady_clock::now();
+  InterruptWatch interrupt_watch;  // Ctrl-C or SIGTERM: stop between frames, write nothing, exit 130
+  const std::string rig_path = args.get("rig"), capture_path = args.get("capture"), out_path = args.get("out");
+  const bool quiet = args.has("quiet");
+  CommandFiles files("oris solve");
+  files.input("--rig", rig_path);
+  files.input("--capture", capture_path);
+  files.output("--out", out_path);
+  for (const char* flag : {"pc2", "weights-csv", "report"})
+    if (args.has(flag)) files.output(std::string("--") + flag, args.get(flag));
+  files.check();
+  std::optional<std::pair<long, long>> frame_range;
+  if (args.has("frames")) frame_range = parse_frame_range(args.get("frames"));
+  SolveSettings settings = parse_solve_settings(args);
+  SolveOptions& options = settings.options;
   ClipCorrectiveOptions codec = parse_corrective_flags(args, CorrectiveFlags{}, "oris solve", {});
   codec.encode.threads = options.threads;
 
@@ -196,26 +336,8 @@ int run_solve(int argc, char** argv) {
   CaptureReader frames(capture_path);
   const Capture capture = frames.header();  // frames empty
   if (capture.frame_count < 1) throw InputError(capture_path, "frame_count", "expected at least one frame");
-  {
-    CaptureFrame frame;
-    while (frames.next(frame)) {
-      validate_capture_frame_against_rig(frame, frames.frames_read() - 1, desc, capture_path);
-      if (frames.frames_read() % 256 == 0) throw_if_interrupted("oris solve", "while reading the capture");
-    }
-    frames.rewind();
-  }
-
-  int first = capture.first_frame, last = capture.first_frame + capture.frame_count - 1;
-  if (frame_range) {
-    const auto [a, b] = *frame_range;
-    if (a < first || b > last)
-      throw UsageError("oris solve: --frames " + args.get("frames") + " is outside the capture's frames " +
-                       std::to_string(first) + ".." + std::to_string(last) + " (" + capture_path + ")");
-    first = static_cast<int>(a);
-    last = static_cast<int>(b);
-  }
-  const int solve_from = static_cast<int>(std::max<long>(capture.first_frame, first - pre_roll));
-  const int frame_count = last - first + 1;
+  check_capture_frames(frames, desc, capture_path);
+  const SolveSpan span = solve_span(capture, frame_range, settings.pre_roll, args, capture_path);
 
   ShotSolver solver(rig, desc, capture, options, capture_path);
   const double setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -223,16 +345,9 @@ int run_solve(int argc, char** argv) {
 
   const auto shapes = static_cast<size_t>(rig.shape_count());
   const size_t corrective_count = solver.corrective_vertices().size();
-  require_shot_fits_in_memory(capture_path, args.has("frames"), frame_count, shapes,
+  require_shot_fits_in_memory(capture_path, args.has("frames"), span.frame_count, shapes,
                               options.correctives && codec.codec == gltf::CorrectiveCodec::kRaw ? corrective_count : 0);
-  gltf::Clip clip;
-  clip.mesh = rig_gltf_mesh(rig, desc.unit_m, "actor", rig_path);  // metres
-  clip.mesh.unit_m = 1.0;
-  clip.fps = capture.fps;
-  clip.time_origin_frame = capture.first_frame;
-  clip.start_frame = first;
-  clip.frame_count = frame_count;
-  clip.weights.reserve(static_cast<size_t>(frame_count) * shapes);
+  gltf::Clip clip = clip_header(rig, desc, rig_path, capture, span, shapes);
   std::unique_ptr<CorrectiveSpillFile> spill;  // every emitted frame's corrective, #C x 3 floats, metres
   std::vector<float> spill_frame(corrective_count * 3);
   if (options.correctives) {
@@ -242,61 +357,21 @@ int run_solve(int argc, char** argv) {
   }
   WeightsTable table;
   table.names = rig.shape_names;
-  table.values.resize(frame_count, static_cast<Eigen::Index>(shapes));
+  table.values.resize(span.frame_count, static_cast<Eigen::Index>(shapes));
   std::unique_ptr<Pc2Writer> pc2;
   if (args.has("pc2"))
-    pc2 = std::make_unique<Pc2Writer>(args.get("pc2"), rig.vertex_count(), frame_count, static_cast<float>(first));
+    pc2 = std::make_unique<Pc2Writer>(args.get("pc2"), rig.vertex_count(), span.frame_count,
+                                      static_cast<float>(span.first));
   SolveReport report(capture, solver, rig_path, capture_path, args.has("report"));
 
-  int last_done = -1;                // the last frame solved, for the interrupted message
-  const auto progress_text = [&] {
-    return last_done < 0 ? std::string("no frame was solved") : "the last frame solved was " + std::to_string(last_done);
-  };
-  {
-    Progress progress("solve", last - solve_from + 1, quiet);
-    ShotState state;
-    CaptureFrame pending;  // the next listed frame not yet handed to the solver
-    bool have_pending = frames.next(pending);
-    const auto listed_frame = [&](int number) -> const CaptureFrame* {
-      while (have_pending && pending.frame < number) have_pending = frames.next(pending);
-      return have_pending && pending.frame == number ? &pending : nullptr;
-    };
-    solver.solve(
-        solve_from, last, state,
-        [&](FrameSolve& f) {
-          const auto row = static_cast<Eigen::Index>(table.frames.size());
-          table.frames.push_back(f.frame);
-          table.values.row(row) = f.weights.transpose();
-          for (size_t s = 0; s < shapes; ++s) clip.weights.push_back(static_cast<float>(f.weights[static_cast<Eigen::Index>(s)]));
-          if (spill) {
-            for (Eigen::Index i = 0; i < f.corrective.rows(); ++i)
-              for (int c = 0; c < 3; ++c)
-                spill_frame[static_cast<size_t>(i) * 3 + static_cast<size_t>(c)] =
-                    static_cast<float>(f.corrective(i, c) * desc.unit_m);
-            spill->append(spill_frame.data());
-          }
-          if (pc2) pc2->add_sample(f.mesh, desc.unit_m);
-          report.add(f);
-          progress.advance(1);
-          last_done = f.frame;
-          throw_if_interrupted("oris solve", progress_text());
-        },
-        first, listed_frame);
-    progress.advance(first - solve_from);
-  }
+  int last_done = -1;  // the last frame solved, for the interrupted message
+  FrameSink sink{table, clip, spill.get(), spill_frame, pc2.get(), report, desc, shapes};
+  solve_frames(solver, frames, span, quiet, sink, last_done);
 
-  if (clip.correctives) {
-    try {
-      spill->flush();
-      report.set_correctives(encode_clip_correctives(clip, *spill, codec));
-    } catch (const std::invalid_argument& e) {  // options the encoder refuses for this shot
-      throw UsageError(std::string("oris solve: ") + e.what());
-    }
-    report.set_corrective_options(corrective_options_json(codec));
-  }
-  throw_if_interrupted("oris solve", progress_text());
+  if (clip.correctives) encode_correctives(clip, *spill, codec, report);
+  throw_if_interrupted("oris solve", solved_text(last_done));
   nlohmann::ordered_json provenance = report.provenance();
-  provenance["pre_roll"] = first - solve_from;
+  provenance["pre_roll"] = span.first - span.solve_from;
   clip.provenance_json = provenance.dump();
   write_clip_file(clip, out_path);
   if (pc2) pc2->commit();
