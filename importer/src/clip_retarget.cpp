@@ -44,16 +44,16 @@ void add_shapes(Vertices& pose, const float* weights, const std::vector<Vertices
     if (weights[k] != 0.0f) pose.noalias() += static_cast<double>(weights[k]) * deltas[k];
 }
 
-}  // namespace
-
-ClipRetargetResult retarget_clip(const gltf::Clip& actor, const BlendshapeRig& creature, const std::string& actor_file,
-                                 const std::string& creature_file, const ClipRetargetOptions& options) {
-  const gltf::GltfMesh& mesh = actor.mesh;
-  const auto vertex_count = static_cast<int>(mesh.vertex_count());
+// The mesh's triangles as rows of vertex indices.
+Triangles mesh_triangles(const gltf::GltfMesh& mesh) {
   Triangles triangles(static_cast<Eigen::Index>(mesh.triangle_count()), 3);
   for (size_t i = 0; i < mesh.indices.size(); ++i) triangles.data()[i] = static_cast<int>(mesh.indices[i]);
-  require_shared_topology(vertex_count, triangles, actor_file, creature.vertex_count(), creature.triangles,
-                          creature_file);
+  return triangles;
+}
+
+// The transfer's anchors: the actor description's fixed vertices, each checked against the clip's mesh
+// (and the description required when the lip-sync deformer is asked for).
+std::vector<int> transfer_anchors(const ClipRetargetOptions& options, int vertex_count, const std::string& actor_file) {
   if (options.lip_sync && !options.actor_description)
     throw InputError(actor_file, "provenance.rig",
                      "the actor's rig description for the lip-sync deformer (give --rig, or --no-lip-sync)");
@@ -64,18 +64,25 @@ ClipRetargetResult retarget_clip(const gltf::Clip& actor, const BlendshapeRig& c
       throw InputError(actor_file, "fixed_vertices",
                        "vertices of the clip's " + std::to_string(vertex_count) + "-vertex mesh, found " +
                            std::to_string(a) + " (is the rig description the clip's?)");
+  return anchors;
+}
 
-  ClipRetargetResult result;
-  const auto start = Clock::now();
-  const Vertices actor_neutral = to_vertices(mesh.positions);  // metres
-  const Vertices creature_neutral = creature.neutral * creature.unit_m;
-  const DeformationTransfer transfer(actor_neutral, creature_neutral, triangles, anchors);
-  result.factor_s = seconds_since(start);
+// Every shape of the actor's mesh, on the actor and on the creature (metres).
+struct RetargetShapes {
+  std::vector<Vertices> actor_deltas, creature_deltas;
+};
 
-  // The shapes: the creature's own of the same name, else transferred.
+// The shapes: the creature's own of the same name, else transferred.
+RetargetShapes retarget_shapes(const gltf::GltfMesh& mesh, const BlendshapeRig& creature,
+                               const Vertices& creature_neutral, const DeformationTransfer& transfer,
+                               const std::string& creature_file, int threads, ClipRetargetResult& result) {
   const auto shapes_start = Clock::now();
   const size_t shape_count = mesh.target_count();
-  std::vector<Vertices> actor_deltas(shape_count), creature_deltas(shape_count);
+  RetargetShapes shapes;
+  std::vector<Vertices>& actor_deltas = shapes.actor_deltas;
+  std::vector<Vertices>& creature_deltas = shapes.creature_deltas;
+  actor_deltas.resize(shape_count);
+  creature_deltas.resize(shape_count);
   for (size_t k = 0; k < shape_count; ++k) actor_deltas[k] = to_vertices(mesh.target_deltas[k]);
   std::vector<int> own(shape_count);
   for (size_t k = 0; k < shape_count; ++k) own[k] = creature.find_shape(mesh.target_names[k]);
@@ -83,7 +90,7 @@ ClipRetargetResult retarget_clip(const gltf::Clip& actor, const BlendshapeRig& c
   // noise of the solve: zero, so the targets stay as sparse as the actor's (as `oris rig creature`).
   const double noise =
       1e-7 * (creature_neutral.colwise().maxCoeff() - creature_neutral.colwise().minCoeff()).norm();
-  parallel_for(static_cast<int>(shape_count), options.threads, [&](int k) {
+  parallel_for(static_cast<int>(shape_count), threads, [&](int k) {
     const auto s = static_cast<size_t>(k);
     if (own[s] >= 0) {
       creature_deltas[s] = creature.deltas[static_cast<size_t>(own[s])] * creature.unit_m;
@@ -98,8 +105,14 @@ ClipRetargetResult retarget_clip(const gltf::Clip& actor, const BlendshapeRig& c
   });
   for (int o : own) (o >= 0 ? result.shapes_from_creature : result.shapes_transferred)++;
   result.shapes_s = seconds_since(shapes_start);
+  return shapes;
+}
 
-  gltf::ClipNode& node = result.creature;
+// The creature node's mesh (its neutral, the actor's triangles and target names, the creature's
+// shapes) and the actor's weights.
+void fill_creature_node(gltf::ClipNode& node, const gltf::Clip& actor, const Vertices& creature_neutral,
+                        const std::vector<Vertices>& creature_deltas) {
+  const gltf::GltfMesh& mesh = actor.mesh;
   node.node_name = "creature";
   node.mesh.name = "creature";
   node.mesh.positions = to_floats(creature_neutral);
@@ -109,14 +122,34 @@ ClipRetargetResult retarget_clip(const gltf::Clip& actor, const BlendshapeRig& c
   node.mesh.unit_m = 1.0;
   for (const Vertices& d : creature_deltas) node.mesh.target_deltas.push_back(to_floats(d));
   node.weights = actor.weights;
+}
 
-  // The correctives, frame by frame: transfer(B + dV) - transfer(B) (+ the lip-sync dV).
-  const bool has_correctives = actor.correctives.has_value();
-  if (!has_correctives && !options.lip_sync) return result;
-  const auto correctives_start = Clock::now();
+// What the frame-by-frame correctives work from: the actor's clip, both neutrals (metres), the
+// triangles, the transfer and the shapes.
+struct CorrectiveSources {
+  const gltf::Clip& actor;
+  const Vertices& actor_neutral;
+  const Vertices& creature_neutral;
+  const Triangles& triangles;
+  const DeformationTransfer& transfer;
+  const RetargetShapes& shapes;
+};
+
+// Every frame's creature corrective dV on every vertex (frames x #V x 3, metres): transfer(B + dV) -
+// transfer(B) (+ the lip-sync dV, whose largest vertex a frame goes to lip_largest).
+std::vector<float> creature_frame_correctives(const CorrectiveSources& in, const std::string& actor_file,
+                                              const ClipRetargetOptions& options, std::vector<double>& lip_largest) {
+  const gltf::Clip& actor = in.actor;
+  const Vertices& actor_neutral = in.actor_neutral;
+  const Vertices& creature_neutral = in.creature_neutral;
+  const DeformationTransfer& transfer = in.transfer;
+  const std::vector<Vertices>& actor_deltas = in.shapes.actor_deltas;
+  const std::vector<Vertices>& creature_deltas = in.shapes.creature_deltas;
+  const auto vertex_count = static_cast<int>(actor.mesh.vertex_count());
+  const size_t shape_count = actor.mesh.target_count();
   std::unique_ptr<gltf::ClipCorrectiveDecoder> decoder;
   std::vector<uint32_t> actor_vertices;
-  if (has_correctives) {
+  if (actor.correctives.has_value()) {
     try {
       decoder = std::make_unique<gltf::ClipCorrectiveDecoder>(actor);
     } catch (const gltf::GltfError& e) {
@@ -128,13 +161,13 @@ ClipRetargetResult retarget_clip(const gltf::Clip& actor, const BlendshapeRig& c
   double lip_unit_m = 1.0;  // the deformer works in the description's rig units
   if (options.lip_sync) {
     lip_unit_m = options.actor_description->unit_m;
-    lip = std::make_unique<LipSyncDeformer>(actor_neutral / lip_unit_m, creature_neutral / lip_unit_m, triangles,
+    lip = std::make_unique<LipSyncDeformer>(actor_neutral / lip_unit_m, creature_neutral / lip_unit_m, in.triangles,
                                             *options.actor_description, options.lip, options.lip_end_points);
   }
   const int frames = actor.frame_count;
   const size_t floats = static_cast<size_t>(vertex_count) * 3;
   std::vector<float> full(static_cast<size_t>(frames) * floats);  // every frame's dV on every vertex
-  std::vector<double> lip_largest(static_cast<size_t>(frames), 0.0);
+  lip_largest.assign(static_cast<size_t>(frames), 0.0);
   std::mutex progress_mutex;
   int done = 0;
   parallel_for(frames, options.threads, [&](int f) {
@@ -169,8 +202,16 @@ ClipRetargetResult retarget_clip(const gltf::Clip& actor, const BlendshapeRig& c
       options.on_frame(++done, frames);
     }
   });
+  return full;
+}
 
-  // The creature's corrective vertices: where some frame moves more than the threshold.
+// The creature's corrective vertices: where some frame moves more than the threshold; their deltas
+// stored raw in the node, and the largest corrective and lip-sync displacement in the result.
+void keep_creature_correctives(const std::vector<float>& full, const std::vector<double>& lip_largest,
+                               int vertex_count, int frames, const ClipRetargetOptions& options,
+                               ClipRetargetResult& result) {
+  const size_t floats = static_cast<size_t>(vertex_count) * 3;
+  gltf::ClipNode& node = result.creature;
   std::vector<float> largest(static_cast<size_t>(vertex_count), 0.0f);  // |dV| squared, metres^2
   for (int f = 0; f < frames; ++f) {
     const float* d = full.data() + static_cast<size_t>(f) * floats;
@@ -195,6 +236,37 @@ ClipRetargetResult retarget_clip(const gltf::Clip& actor, const BlendshapeRig& c
       for (uint32_t v : kept) c.deltas.insert(c.deltas.end(), d + size_t(v) * 3, d + size_t(v) * 3 + 3);
     }
   }
+}
+
+}  // namespace
+
+ClipRetargetResult retarget_clip(const gltf::Clip& actor, const BlendshapeRig& creature, const std::string& actor_file,
+                                 const std::string& creature_file, const ClipRetargetOptions& options) {
+  const gltf::GltfMesh& mesh = actor.mesh;
+  const auto vertex_count = static_cast<int>(mesh.vertex_count());
+  const Triangles triangles = mesh_triangles(mesh);
+  require_shared_topology(vertex_count, triangles, actor_file, creature.vertex_count(), creature.triangles,
+                          creature_file);
+  const std::vector<int> anchors = transfer_anchors(options, vertex_count, actor_file);
+
+  ClipRetargetResult result;
+  const auto start = Clock::now();
+  const Vertices actor_neutral = to_vertices(mesh.positions);  // metres
+  const Vertices creature_neutral = creature.neutral * creature.unit_m;
+  const DeformationTransfer transfer(actor_neutral, creature_neutral, triangles, anchors);
+  result.factor_s = seconds_since(start);
+
+  const RetargetShapes shapes =
+      retarget_shapes(mesh, creature, creature_neutral, transfer, creature_file, options.threads, result);
+  fill_creature_node(result.creature, actor, creature_neutral, shapes.creature_deltas);
+
+  // The correctives, frame by frame: transfer(B + dV) - transfer(B) (+ the lip-sync dV).
+  if (!actor.correctives.has_value() && !options.lip_sync) return result;
+  const auto correctives_start = Clock::now();
+  std::vector<double> lip_largest;
+  const std::vector<float> full = creature_frame_correctives(
+      {actor, actor_neutral, creature_neutral, triangles, transfer, shapes}, actor_file, options, lip_largest);
+  keep_creature_correctives(full, lip_largest, vertex_count, actor.frame_count, options, result);
   result.correctives_s = seconds_since(correctives_start);
   return result;
 }

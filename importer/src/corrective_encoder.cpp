@@ -531,52 +531,63 @@ void evaluate_portable(const PortableCorrectiveTargets& p, int frame, size_t tar
   }
 }
 
-void encode_portable(const std::vector<uint32_t>& vertices, const CorrectiveFrames& frames, const ShotPca& pca,
-                     const CorrectiveEncodeOptions& options, PortableCorrectiveTargets& out) {
+// Every corrective vertex's largest delta over the shot (m).
+std::vector<double> largest_delta_norms(const CorrectiveFrames& frames, size_t count) {
   const int frame_count = frames.frame_count();
-  const size_t count = vertices.size();
   const size_t floats = count * 3;
-  const double tolerance_m = options.portable_tolerance_mm * 1e-3;
-  const int chunks = chunk_count(frame_count, kFrameChunk);
-
-  // K: the vertices whose delta ever exceeds portable_vertex_threshold x the tolerance; elsewhere the
-  // targets are zero and the error is |delta|.
   std::vector<double> largest_norm(count, 0.0);
-  {
-    RowMatrixF chunk;
-    for (int f0 = 0; f0 < frame_count; f0 += kMeasureChunk) {
-      const int m = std::min(kMeasureChunk, frame_count - f0);
-      read_frames(frames, f0, m, nullptr, chunk);
-      for (int f = 0; f < m; ++f) {
-        const float* x = chunk.data() + size_t(f) * floats;
-        for (size_t i = 0; i < count; ++i) {
-          const double n2 =
-              double(x[3 * i]) * x[3 * i] + double(x[3 * i + 1]) * x[3 * i + 1] + double(x[3 * i + 2]) * x[3 * i + 2];
-          largest_norm[i] = std::max(largest_norm[i], std::sqrt(n2));
-        }
+  RowMatrixF chunk;
+  for (int f0 = 0; f0 < frame_count; f0 += kMeasureChunk) {
+    const int m = std::min(kMeasureChunk, frame_count - f0);
+    read_frames(frames, f0, m, nullptr, chunk);
+    for (int f = 0; f < m; ++f) {
+      const float* x = chunk.data() + size_t(f) * floats;
+      for (size_t i = 0; i < count; ++i) {
+        const double n2 =
+            double(x[3 * i]) * x[3 * i] + double(x[3 * i + 1]) * x[3 * i + 1] + double(x[3 * i + 2]) * x[3 * i + 2];
+        largest_norm[i] = std::max(largest_norm[i], std::sqrt(n2));
       }
     }
   }
-  std::vector<size_t> kept;  // indices into the C corrective vertices
+  return largest_norm;
+}
+
+// K: the vertices whose delta ever exceeds the threshold (indices into the C corrective vertices), and
+// the largest delta of the others (m), which is their error with zero targets.
+struct PortableVertices {
+  std::vector<size_t> kept;
   double outside_max_m = 0;
-  for (size_t i = 0; i < count; ++i) {
-    if (largest_norm[i] > tolerance_m * options.portable_vertex_threshold) {
-      kept.push_back(i);
+};
+
+PortableVertices portable_vertices(const std::vector<double>& largest_norm, double threshold_m) {
+  PortableVertices k;
+  for (size_t i = 0; i < largest_norm.size(); ++i) {
+    if (largest_norm[i] > threshold_m) {
+      k.kept.push_back(i);
     } else {
-      outside_max_m = std::max(outside_max_m, largest_norm[i]);
+      k.outside_max_m = std::max(k.outside_max_m, largest_norm[i]);
     }
   }
-  const size_t k_floats = kept.size() * 3;
-  out.vertices.clear();
-  for (size_t i : kept) out.vertices.push_back(vertices[i]);
+  return k;
+}
 
-  // Every rank's target, weights and offset (they depend on the PCA alone): target_k = (hi_k - lo_k) b_k
-  // on K, weight_fk = (c_fk - lo_k) / (hi_k - lo_k), offset(P) = mean + sum_{k<P} lo_k b_k (double).
-  const int max_rank = std::min<int>(options.max_portable_rank, int(pca.basis.cols()));
-  std::vector<std::vector<float>> targets(static_cast<size_t>(max_rank), std::vector<float>(k_floats));
-  std::vector<std::vector<float>> target_weights(static_cast<size_t>(max_rank),
-                                                 std::vector<float>(static_cast<size_t>(frame_count)));
-  std::vector<std::vector<float>> offsets_f(static_cast<size_t>(max_rank) + 1, std::vector<float>(k_floats));  // float(offset(P))
+// Every rank's target, weights and offset (they depend on the PCA alone): target_k = (hi_k - lo_k) b_k
+// on K, weight_fk = (c_fk - lo_k) / (hi_k - lo_k), offset(P) = mean + sum_{k<P} lo_k b_k (double).
+struct PortableRanks {
+  std::vector<std::vector<float>> targets;         // max_rank x 3K
+  std::vector<std::vector<float>> target_weights;  // max_rank x frames
+  std::vector<std::vector<float>> offsets_f;       // max_rank + 1 x 3K: float(offset(P))
+};
+
+PortableRanks portable_ranks(const ShotPca& pca, const std::vector<size_t>& kept, int max_rank, int frame_count) {
+  const size_t k_floats = kept.size() * 3;
+  PortableRanks ranks;
+  std::vector<std::vector<float>>& targets = ranks.targets;
+  std::vector<std::vector<float>>& target_weights = ranks.target_weights;
+  std::vector<std::vector<float>>& offsets_f = ranks.offsets_f;
+  targets.assign(static_cast<size_t>(max_rank), std::vector<float>(k_floats));
+  target_weights.assign(static_cast<size_t>(max_rank), std::vector<float>(static_cast<size_t>(frame_count)));
+  offsets_f.assign(static_cast<size_t>(max_rank) + 1, std::vector<float>(k_floats));
   std::vector<double> offset(k_floats);
   for (size_t a = 0; a < kept.size(); ++a)
     for (size_t c = 0; c < 3; ++c) offset[3 * a + c] = pca.mean[3 * kept[a] + c];
@@ -598,72 +609,95 @@ void encode_portable(const std::vector<uint32_t>& vertices, const CorrectiveFram
       weights[size_t(f)] = std::clamp(float(w), 0.0f, 1.0f);
     }
   }
+  return ranks;
+}
 
-  // The viewer's error at rank P, max over frames and K (m): remaining_f = x_f - sum_{k<P} weight_fk
-  // target_k (float32, in k order), error = offset(P) - remaining. Ranks p0 .. p1 in one pass over the frames.
-  const auto errors_m = [&](int p0, int p1) {
-    const size_t ranks = size_t(p1 - p0 + 1);
-    std::vector<float> chunk_max(size_t(chunks) * ranks, 0.0f);
-    parallel_for(chunks, options.threads, [&](int chunk) {
-      const int f0 = chunk * kFrameChunk, f1 = std::min(frame_count, (chunk + 1) * kFrameChunk);
-      RowMatrixF x;
-      read_frames(frames, f0, f1 - f0, nullptr, x);
-      std::vector<float> r(k_floats);
-      float* worst = chunk_max.data() + size_t(chunk) * ranks;
-      for (int f = f0; f < f1; ++f) {
-        const float* xf = x.data() + size_t(f - f0) * floats;
-        for (size_t a = 0; a < kept.size(); ++a)
-          for (size_t c = 0; c < 3; ++c) r[3 * a + c] = xf[3 * kept[a] + c];
-        for (int p = 0; p <= p1; ++p) {
-          if (p > 0) {
-            const float w = target_weights[size_t(p - 1)][size_t(f)];
-            const float* t = targets[size_t(p - 1)].data();
-            for (size_t j = 0; j < k_floats; ++j) r[j] -= w * t[j];
-          }
-          if (p < p0) continue;
-          const float* o = offsets_f[size_t(p)].data();
-          float& m = worst[p - p0];
-          for (size_t j = 0; j < k_floats; j += 3) {
-            const float d0 = o[j] - r[j], d1 = o[j + 1] - r[j + 1], d2 = o[j + 2] - r[j + 2];
-            m = std::max(m, d0 * d0 + d1 * d1 + d2 * d2);
-          }
+// The viewer's error at rank P, max over frames and K (m): remaining_f = x_f - sum_{k<P} weight_fk
+// target_k (float32, in k order), error = offset(P) - remaining. Ranks p0 .. p1 in one pass over the frames.
+std::vector<double> portable_errors_m(const CorrectiveFrames& frames, const std::vector<size_t>& kept,
+                                      const PortableRanks& by_rank, size_t floats, int threads, int p0, int p1) {
+  const int frame_count = frames.frame_count();
+  const int chunks = chunk_count(frame_count, kFrameChunk);
+  const size_t k_floats = kept.size() * 3;
+  const std::vector<std::vector<float>>& targets = by_rank.targets;
+  const std::vector<std::vector<float>>& target_weights = by_rank.target_weights;
+  const std::vector<std::vector<float>>& offsets_f = by_rank.offsets_f;
+  const size_t ranks = size_t(p1 - p0 + 1);
+  std::vector<float> chunk_max(size_t(chunks) * ranks, 0.0f);
+  parallel_for(chunks, threads, [&](int chunk) {
+    const int f0 = chunk * kFrameChunk, f1 = std::min(frame_count, (chunk + 1) * kFrameChunk);
+    RowMatrixF x;
+    read_frames(frames, f0, f1 - f0, nullptr, x);
+    std::vector<float> r(k_floats);
+    float* worst = chunk_max.data() + size_t(chunk) * ranks;
+    for (int f = f0; f < f1; ++f) {
+      const float* xf = x.data() + size_t(f - f0) * floats;
+      for (size_t a = 0; a < kept.size(); ++a)
+        for (size_t c = 0; c < 3; ++c) r[3 * a + c] = xf[3 * kept[a] + c];
+      for (int p = 0; p <= p1; ++p) {
+        if (p > 0) {
+          const float w = target_weights[size_t(p - 1)][size_t(f)];
+          const float* t = targets[size_t(p - 1)].data();
+          for (size_t j = 0; j < k_floats; ++j) r[j] -= w * t[j];
+        }
+        if (p < p0) continue;
+        const float* o = offsets_f[size_t(p)].data();
+        float& m = worst[p - p0];
+        for (size_t j = 0; j < k_floats; j += 3) {
+          const float d0 = o[j] - r[j], d1 = o[j + 1] - r[j + 1], d2 = o[j + 2] - r[j + 2];
+          m = std::max(m, d0 * d0 + d1 * d1 + d2 * d2);
         }
       }
-    });
-    std::vector<double> result(ranks, 0.0);
-    for (size_t p = 0; p < ranks; ++p) {
-      float m = 0;
-      for (int chunk = 0; chunk < chunks; ++chunk) m = std::max(m, chunk_max[size_t(chunk) * ranks + p]);
-      result[p] = std::sqrt(double(m));
     }
-    return result;
-  };
+  });
+  std::vector<double> result(ranks, 0.0);
+  for (size_t p = 0; p < ranks; ++p) {
+    float m = 0;
+    for (int chunk = 0; chunk < chunks; ++chunk) m = std::max(m, chunk_max[size_t(chunk) * ranks + p]);
+    result[p] = std::sqrt(double(m));
+  }
+  return result;
+}
 
-  // P: the smallest rank whose error is within the tolerance (max_rank if none is), a window of ranks a pass.
+// P: the smallest rank whose error is within the tolerance (max_rank if none is), a window of ranks a pass.
+int portable_rank(const CorrectiveFrames& frames, const PortableVertices& k, const PortableRanks& ranks, size_t floats,
+                  int max_rank, double tolerance_m, int threads) {
   constexpr int kRankWindow = 16;
   int rank = max_rank;
   for (int p0 = 0; p0 <= max_rank && rank == max_rank; p0 += kRankWindow) {
     const int p1 = std::min(max_rank, p0 + kRankWindow - 1);
-    const std::vector<double> window = kept.empty() ? std::vector<double>(size_t(p1 - p0 + 1), 0.0) : errors_m(p0, p1);
+    const std::vector<double> window = k.kept.empty() ? std::vector<double>(size_t(p1 - p0 + 1), 0.0)
+                                                      : portable_errors_m(frames, k.kept, ranks, floats, threads, p0, p1);
     for (int p = p0; p <= p1; ++p)
-      if (std::max(outside_max_m, window[size_t(p - p0)]) <= tolerance_m) {
+      if (std::max(k.outside_max_m, window[size_t(p - p0)]) <= tolerance_m) {
         rank = p;
         break;
       }
   }
+  return rank;
+}
 
-  // The stored targets and weights.
+// The stored targets and weights: the offset at rank P (weight 1) and P targets.
+void store_portable(PortableRanks& ranks, int rank, int frame_count, PortableCorrectiveTargets& out) {
   const size_t columns = size_t(rank) + 1;
   out.deltas.assign(columns, std::vector<float>());
-  out.deltas[0] = offsets_f[size_t(rank)];
-  for (int k = 0; k < rank; ++k) out.deltas[size_t(k) + 1] = std::move(targets[size_t(k)]);
+  out.deltas[0] = ranks.offsets_f[size_t(rank)];
+  for (int k = 0; k < rank; ++k) out.deltas[size_t(k) + 1] = std::move(ranks.targets[size_t(k)]);
   out.weights.assign(size_t(frame_count) * columns, 0.0f);
   for (int f = 0; f < frame_count; ++f) {
     out.weights[size_t(f) * columns] = 1.0f;
-    for (int k = 0; k < rank; ++k) out.weights[size_t(f) * columns + size_t(k) + 1] = target_weights[size_t(k)][size_t(f)];
+    for (int k = 0; k < rank; ++k)
+      out.weights[size_t(f) * columns + size_t(k) + 1] = ranks.target_weights[size_t(k)][size_t(f)];
   }
+}
 
-  // Measure exactly as stored, over every frame and all C vertices (twice: streamed_max_p99).
+// Measure exactly as stored, over every frame and all C vertices (twice: streamed_max_p99).
+void measure_portable(const CorrectiveFrames& frames, const std::vector<size_t>& kept, size_t count, int threads,
+                      PortableCorrectiveTargets& out) {
+  const int frame_count = frames.frame_count();
+  const size_t floats = count * 3;
+  const size_t k_floats = kept.size() * 3;
+  const size_t columns = out.deltas.size();
   std::vector<char> in_k(count, 0);
   for (size_t i : kept) in_k[i] = 1;
   const auto produce = [&](int chunk, std::vector<float>& errors) {
@@ -681,8 +715,29 @@ void encode_portable(const std::vector<uint32_t>& vertices, const CorrectiveFram
       for (size_t i = 0; i < count; ++i) e[i] = error_mm(in_k[i] ? value.data() + 3 * a++ : zero, xf + 3 * i);
     }
   };
-  streamed_max_p99(chunk_count(frame_count, kMeasureChunk), options.threads, uint64_t(frame_count) * count, produce,
+  streamed_max_p99(chunk_count(frame_count, kMeasureChunk), threads, uint64_t(frame_count) * count, produce,
                    out.max_error_mm, out.p99_error_mm);
+}
+
+void encode_portable(const std::vector<uint32_t>& vertices, const CorrectiveFrames& frames, const ShotPca& pca,
+                     const CorrectiveEncodeOptions& options, PortableCorrectiveTargets& out) {
+  const int frame_count = frames.frame_count();
+  const size_t count = vertices.size();
+  const size_t floats = count * 3;
+  const double tolerance_m = options.portable_tolerance_mm * 1e-3;
+
+  // K: the vertices whose delta ever exceeds portable_vertex_threshold x the tolerance; elsewhere the
+  // targets are zero and the error is |delta|.
+  const PortableVertices k =
+      portable_vertices(largest_delta_norms(frames, count), tolerance_m * options.portable_vertex_threshold);
+  out.vertices.clear();
+  for (size_t i : k.kept) out.vertices.push_back(vertices[i]);
+
+  const int max_rank = std::min<int>(options.max_portable_rank, int(pca.basis.cols()));
+  PortableRanks ranks = portable_ranks(pca, k.kept, max_rank, frame_count);
+  const int rank = portable_rank(frames, k, ranks, floats, max_rank, tolerance_m, options.threads);
+  store_portable(ranks, rank, frame_count, out);
+  measure_portable(frames, k.kept, count, options.threads, out);
 }
 
 }  // namespace

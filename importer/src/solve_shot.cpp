@@ -167,18 +167,91 @@ ShotSolver::ShotSolver(const BlendshapeRig& rig, const RigDescription& desc, con
 
 ShotSolver::~ShotSolver() = default;
 
+namespace {
+
+// A shot's state before its first solved frame: zero weights on the neutral, no contour choices, no corrective.
+void start_shot(ShotState& state, const BlendshapeRig& rig, size_t corrective_count) {
+  state.weights = Eigen::VectorXd::Zero(rig.shape_count());
+  state.active.clear();
+  state.blend = rig.neutral;
+  state.choices.clear();
+  state.first_choices.clear();
+  state.corrective = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(corrective_count), 3);
+}
+
+// Step 1's markers and bundles, weighted (the bundles in squared pixels).
+std::vector<PointConstraint> fit_points(const std::vector<PointConstraint>& markers,
+                                        const std::vector<PointConstraint>& bundles, const FitWeights& fit,
+                                        double square_scale) {
+  std::vector<PointConstraint> points = weighted(markers, fit.markers);
+  append(points, weighted(bundles, fit.bundles * square_scale));
+  return points;
+}
+
+// One round's contour correspondence: candidates chosen on choice_mesh, chains projected on
+// projection_mesh; its points split into the 2D lip and lid constraints.
+ContourCorrespondence round_contours(const ContourSetup& setup, const Capture& capture, const CaptureFrame& frame,
+                                     const Vertices& choice_mesh, const ContourChoices& choices,
+                                     const ContourChoices* fixed, const Vertices* projection_mesh,
+                                     const std::string& capture_file, std::vector<PointConstraint>& lips_2d,
+                                     std::vector<PointConstraint>& lids_2d) {
+  ContourOptions contour_options;
+  contour_options.weight = 1.0;
+  contour_options.fixed = fixed;
+  contour_options.projection_mesh = projection_mesh;
+  ContourCorrespondence correspondence =
+      contour_correspondence(setup, capture.cameras, frame, choice_mesh, choices, contour_options, capture_file);
+  std::vector<ContourPointConstraint> lips, lids;
+  for (const ContourPointConstraint& p : correspondence.points)
+    (p.contour.rfind("lid_", 0) == 0 ? lids : lips).push_back(p);
+  lips_2d = as_point_constraints(lips, capture.cameras);
+  lids_2d = as_point_constraints(lids, capture.cameras);
+  return correspondence;
+}
+
+// Step 2's lip targets: the same candidates, matched again on this frame's fit (nearer the result
+// than V_0, so the arc-length correspondence is truer).
+std::vector<PointConstraint> step2_lips(const ContourSetup& setup, const Capture& capture, const CaptureFrame& frame,
+                                        const Vertices& blend, const ContourChoices& choices,
+                                        const std::string& capture_file) {
+  ContourOptions contour_options;
+  contour_options.weight = 1.0;
+  contour_options.fixed = &choices;
+  contour_options.lids = false;
+  const ContourCorrespondence correspondence =
+      contour_correspondence(setup, capture.cameras, frame, blend, choices, contour_options, capture_file);
+  return as_point_constraints(correspondence.points, capture.cameras);
+}
+
+// Step 2's lid targets: the lid contour points on the cornea, on this frame's fit.
+std::vector<PointConstraint> step2_lids(const ContourSetup& setup, const RigDescription& desc, const Capture& capture,
+                                        const CaptureFrame& frame, const Vertices& blend, const ContourChoices& choices,
+                                        const std::string& capture_file) {
+  EyelidOptions lid_options;
+  lid_options.weight = 1.0;
+  return as_point_constraints(
+      eyelid_cornea_constraints(setup, desc, capture.cameras, frame, blend, choices, lid_options, capture_file));
+}
+
+// The state the next frame starts from: this frame's fit, pose and contour choices (the first frame's
+// choices kept with --fixed-contours).
+void advance_state(ShotState& state, const BlendshapeFitResult& fit, const Vertices& blend,
+                   const ContourChoices& choices, bool fixed_contours) {
+  state.started = true;
+  state.weights = fit.weights;
+  state.active = fit.active;
+  state.blend = blend;
+  state.choices = choices;
+  if (fixed_contours && state.first_choices.empty()) state.first_choices = choices;
+}
+
+}  // namespace
+
 void ShotSolver::solve_step1(const CaptureFrame& raw_frame, ShotState& state, Step2Job& job) const {
   const Clock::time_point start = Clock::now();
   FrameSolve& r = job.result;
   r.frame = raw_frame.frame;
-  if (!state.started) {
-    state.weights = Eigen::VectorXd::Zero(rig_.shape_count());
-    state.active.clear();
-    state.blend = rig_.neutral;
-    state.choices.clear();
-    state.first_choices.clear();
-    state.corrective = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(corrective_vertices_.size()), 3);
-  }
+  if (!state.started) start_shot(state, rig_, corrective_vertices_.size());
 
   // Without held-out markers the frame is used as it is, not copied.
   CaptureFrame kept, held;
@@ -214,8 +287,7 @@ void ShotSolver::solve_step1(const CaptureFrame& raw_frame, ShotState& state, St
   const Vertices* projection_mesh = &state.blend;
   Vertices marker_mesh;
   Eigen::VectorXd depth_weights = state.weights;
-  std::vector<PointConstraint> step0 = weighted(job.markers, options_.fit.markers);
-  append(step0, weighted(job.bundles, options_.fit.bundles * square_scale_));
+  std::vector<PointConstraint> step0 = fit_points(job.markers, job.bundles, options_.fit, square_scale_);
   if (options_.contours && !step0.empty()) {
     const Clock::time_point stage = Clock::now();
     const BlendshapeFitResult marker_fit = fit_->fit(std::move(step0), state.weights, state.active, fit_options);
@@ -230,18 +302,9 @@ void ShotSolver::solve_step1(const CaptureFrame& raw_frame, ShotState& state, St
   for (int round = 0; round < rounds; ++round) {
     Clock::time_point stage = Clock::now();
     if (options_.contours) {
-      ContourOptions contour_options;
-      contour_options.weight = 1.0;
-      contour_options.fixed = fixed;
-      contour_options.projection_mesh = projection_mesh;
       const ContourCorrespondence correspondence =
-          contour_correspondence(contour_setup_, capture_.cameras, frame, *choice_mesh, choices, contour_options,
-                                 capture_file_);
-      std::vector<ContourPointConstraint> lips, lids;
-      for (const ContourPointConstraint& p : correspondence.points)
-        (p.contour.rfind("lid_", 0) == 0 ? lids : lips).push_back(p);
-      job.lips = as_point_constraints(lips, capture_.cameras);
-      job.lids_2d = as_point_constraints(lids, capture_.cameras);
+          round_contours(contour_setup_, capture_, frame, *choice_mesh, choices, fixed, projection_mesh,
+                         capture_file_, job.lips, job.lids_2d);
       choices = correspondence.choices;
       r.contour_choices = correspondence.report;
       r.contour_iterations = round + 1;
@@ -249,8 +312,7 @@ void ShotSolver::solve_step1(const CaptureFrame& raw_frame, ShotState& state, St
     r.times.constraints_ms += ms_since(stage);
 
     stage = Clock::now();
-    std::vector<PointConstraint> step1 = weighted(job.markers, options_.fit.markers);
-    append(step1, weighted(job.bundles, options_.fit.bundles * square_scale_));
+    std::vector<PointConstraint> step1 = fit_points(job.markers, job.bundles, options_.fit, square_scale_);
     append(step1, weighted(job.lips, options_.fit.curves));
     append(step1, weighted(job.lids_2d, options_.fit.curves));
     // The warm start and smoothing target are the previous frame's in every round.
@@ -268,33 +330,17 @@ void ShotSolver::solve_step1(const CaptureFrame& raw_frame, ShotState& state, St
   r.weights = fit.weights;
 
   if (options_.contours && options_.correctives && !job.lips.empty()) {
-    // Step 2's lip targets: the same candidates, matched again on this frame's fit (nearer the result
-    // than V_0, so the arc-length correspondence is truer).
     const Clock::time_point stage = Clock::now();
-    ContourOptions contour_options;
-    contour_options.weight = 1.0;
-    contour_options.fixed = &choices;
-    contour_options.lids = false;
-    const ContourCorrespondence correspondence =
-        contour_correspondence(contour_setup_, capture_.cameras, frame, job.blend, choices, contour_options, capture_file_);
-    job.lips = as_point_constraints(correspondence.points, capture_.cameras);
+    job.lips = step2_lips(contour_setup_, capture_, frame, job.blend, choices, capture_file_);
     r.times.constraints_ms += ms_since(stage);
   }
   if (options_.contours && options_.correctives && options_.corrective.lids > 0.0) {
     const Clock::time_point stage = Clock::now();
-    EyelidOptions lid_options;
-    lid_options.weight = 1.0;
-    job.lids_3d = as_point_constraints(eyelid_cornea_constraints(contour_setup_, desc_, capture_.cameras, frame,
-                                                                 job.blend, choices, lid_options, capture_file_));
+    job.lids_3d = step2_lids(contour_setup_, desc_, capture_, frame, job.blend, choices, capture_file_);
     r.times.constraints_ms += ms_since(stage);
   }
 
-  state.started = true;
-  state.weights = fit.weights;
-  state.active = fit.active;
-  state.blend = job.blend;
-  state.choices = choices;
-  if (options_.fixed_contours && state.first_choices.empty()) state.first_choices = choices;
+  advance_state(state, fit, job.blend, choices, options_.fixed_contours);
 }
 
 void ShotSolver::solve_step2(Step2Job& job) const {
