@@ -2,6 +2,7 @@
 // holes, each filled by a tube of rings (the lips rolling into a closed mouth cavity; the eyelids on
 // spheres around the eyeballs), and two eyeball spheres.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -199,10 +200,10 @@ double FaceLayout::head_z(double x, double y) const {
   return ez + relief_weight(ez) * face_relief(dims, x, y);
 }
 
-FaceLayout build_face_layout() {
-  FaceLayout f;
-  const FaceDimensions& d = f.dims;
-  Builder b{f, {}, {}};
+namespace {
+
+// The grid's longitudes (denser on the face) and latitudes.
+void grid_angles(FaceLayout& f) {
   f.columns = kColumns;
   f.rows = kRows;
   for (int c = 0; c < kColumns; ++c) {
@@ -211,8 +212,12 @@ FaceLayout build_face_layout() {
   }
   // Longitude 0 (the face's middle) is column kColumns / 2; column 0 is the back (-pi).
   for (int r = 0; r < kRows; ++r) f.row_angle.push_back(-kPi / 2 + kPi * (r + 1) / (kRows + 1));
+}
 
-  // The holes: the mouth (centered on column kColumns / 2) and the eyes (mirror images).
+// The holes: the mouth (centered on column kColumns / 2) and the eyes (mirror images), in that order:
+// mouth, right eye, left eye.
+std::array<Hole, 3> face_holes(const FaceLayout& f) {
+  const FaceDimensions& d = f.dims;
   const double mouth_lat = std::asin((d.mouth_y - d.head_center_y) / d.head_radius_y);
   const int mouth_half_columns = nearest_column(f, mouth_lat, 4.1) - kColumns / 2;
   Hole mouth{kColumns / 2 - mouth_half_columns, kColumns / 2 + mouth_half_columns, nearest_row(f, d.mouth_y - 2.4),
@@ -223,9 +228,13 @@ FaceLayout build_face_layout() {
              nearest_row(f, d.eye_y - 1.75), nearest_row(f, d.eye_y + 1.85)};
   if ((eye_l.r1 - eye_l.r0) % 2) --eye_l.r0;
   Hole eye_r{kColumns - eye_l.c1, kColumns - eye_l.c0, eye_l.r0, eye_l.r1};
-  const Hole holes[3] = {mouth, eye_r, eye_l};
+  return {mouth, eye_r, eye_l};
+}
 
-  // Head grid vertices, row by row.
+// Head grid vertices, row by row, outside the holes, and the two poles.
+void add_head_vertices(Builder& b, const std::array<Hole, 3>& holes) {
+  FaceLayout& f = b.f;
+  const FaceDimensions& d = f.dims;
   f.grid_vertex.assign(static_cast<size_t>(kRows * kColumns), -1);
   for (int r = 0; r < kRows; ++r) {
     const double v = f.row_angle[static_cast<size_t>(r)];
@@ -246,8 +255,11 @@ FaceLayout build_face_layout() {
   }
   f.pole_bottom = b.add_vertex({0.0, d.head_center_y - d.head_radius_y, 0.0}, VertexInfo{});
   f.pole_top = b.add_vertex({0.0, d.head_center_y + d.head_radius_y, 0.0}, VertexInfo{});
+}
 
-  // Head grid quads and pole fans.
+// Head grid quads and pole fans.
+void add_head_faces(Builder& b, const std::array<Hole, 3>& holes) {
+  FaceLayout& f = b.f;
   for (int r = 0; r + 1 < kRows; ++r) {
     for (int c = 0; c < kColumns; ++c) {
       bool inside = false;
@@ -264,178 +276,202 @@ FaceLayout build_face_layout() {
     const size_t top = static_cast<size_t>((kRows - 1) * kColumns);
     b.add_triangle(f.grid_vertex[top + static_cast<size_t>(c)], f.grid_vertex[top + static_cast<size_t>(c1)], f.pole_top);
   }
+}
 
-  // The mouth: skin rings from the hole's border to the vermilion border, the lips, the cavity.
-  {
-    RingSet& rs = f.mouth;
-    rs.rings.push_back(hole_border(f, mouth.c0, mouth.c1, mouth.r0, mouth.r1));
-    rs.ring_size = static_cast<int>(rs.rings[0].size());
-    const int n = rs.ring_size;
-    const double cavity_z = f.head_z(0.0, d.mouth_y);
-    // A lip ring's point at slot m: (x, y) and its depth offset from the surface.
-    auto lip_point = [&](int ring, double s, bool upper) {
-      const LipRing& lr = kLipRings[ring - kMouthVermilion0];
-      const double sigma = 2.0 * s - 1.0, a = std::sqrt(std::max(0.0, 1.0 - sigma * sigma));
-      const double x = lr.half_width * sigma;
-      const double y = d.mouth_y + a * (upper ? lr.dy_upper : lr.dy_lower);
-      const double off = lr.off_corner + std::pow(a, 0.8) * ((upper ? lr.off_upper : lr.off_lower) - lr.off_corner);
-      const double z = ring < kMouthCavity1 ? f.head_z(x, y) + off : cavity_z - 0.12 * x * x + off;
-      return Eigen::Vector3d(x, y, z);
-    };
-    auto lip_offset = [&](int ring, double s, bool upper) {
-      const Eigen::Vector3d p = lip_point(ring, s, upper);
-      return p.z() - f.head_z(p.x(), p.y());
-    };
-    for (int ring = 1; ring < kMouthRingCount; ++ring) {
-      std::vector<int> ids;
-      for (int m = 0; m < n; ++m) {
-        double s;
-        bool upper;
-        slot_position(m, n, s, upper);
-        Eigen::Vector3d p;
-        if (ring < kMouthVermilion0) {
-          const double t = static_cast<double>(ring) / kMouthVermilion0;
-          const Eigen::Vector3d border = b.points[static_cast<size_t>(rs.rings[0][static_cast<size_t>(m)])];
-          const Eigen::Vector3d lip = lip_point(kMouthVermilion0, s, upper);
-          p = (1.0 - t) * border + t * lip;
-          p.z() = f.head_z(p.x(), p.y()) + t * t * lip_offset(kMouthVermilion0, s, upper);
-        } else {
-          p = lip_point(ring, s, upper);
-        }
-        VertexInfo vi;
-        vi.part = Part::kMouth;
-        vi.ring = ring;
-        vi.slot = m;
-        vi.s = s;
-        vi.upper = upper;
-        ids.push_back(b.add_vertex(p, vi));
-      }
-      rs.rings.push_back(std::move(ids));
-    }
+// The mouth: skin rings from the hole's border to the vermilion border, the lips, the cavity.
+void add_mouth(Builder& b, const Hole& mouth) {
+  FaceLayout& f = b.f;
+  const FaceDimensions& d = f.dims;
+  RingSet& rs = f.mouth;
+  rs.rings.push_back(hole_border(f, mouth.c0, mouth.c1, mouth.r0, mouth.r1));
+  rs.ring_size = static_cast<int>(rs.rings[0].size());
+  const int n = rs.ring_size;
+  const double cavity_z = f.head_z(0.0, d.mouth_y);
+  // A lip ring's point at slot m: (x, y) and its depth offset from the surface.
+  auto lip_point = [&](int ring, double s, bool upper) {
+    const LipRing& lr = kLipRings[ring - kMouthVermilion0];
+    const double sigma = 2.0 * s - 1.0, a = std::sqrt(std::max(0.0, 1.0 - sigma * sigma));
+    const double x = lr.half_width * sigma;
+    const double y = d.mouth_y + a * (upper ? lr.dy_upper : lr.dy_lower);
+    const double off = lr.off_corner + std::pow(a, 0.8) * ((upper ? lr.off_upper : lr.off_lower) - lr.off_corner);
+    const double z = ring < kMouthCavity1 ? f.head_z(x, y) + off : cavity_z - 0.12 * x * x + off;
+    return Eigen::Vector3d(x, y, z);
+  };
+  auto lip_offset = [&](int ring, double s, bool upper) {
+    const Eigen::Vector3d p = lip_point(ring, s, upper);
+    return p.z() - f.head_z(p.x(), p.y());
+  };
+  for (int ring = 1; ring < kMouthRingCount; ++ring) {
+    std::vector<int> ids;
     for (int m = 0; m < n; ++m) {
       double s;
       bool upper;
       slot_position(m, n, s, upper);
-      f.info[static_cast<size_t>(rs.rings[0][static_cast<size_t>(m)])].ring = kMouthBorder;
-      f.info[static_cast<size_t>(rs.rings[0][static_cast<size_t>(m)])].slot = m;
-      f.info[static_cast<size_t>(rs.rings[0][static_cast<size_t>(m)])].s = s;
-      f.info[static_cast<size_t>(rs.rings[0][static_cast<size_t>(m)])].upper = upper;
+      Eigen::Vector3d p;
+      if (ring < kMouthVermilion0) {
+        const double t = static_cast<double>(ring) / kMouthVermilion0;
+        const Eigen::Vector3d border = b.points[static_cast<size_t>(rs.rings[0][static_cast<size_t>(m)])];
+        const Eigen::Vector3d lip = lip_point(kMouthVermilion0, s, upper);
+        p = (1.0 - t) * border + t * lip;
+        p.z() = f.head_z(p.x(), p.y()) + t * t * lip_offset(kMouthVermilion0, s, upper);
+      } else {
+        p = lip_point(ring, s, upper);
+      }
+      VertexInfo vi;
+      vi.part = Part::kMouth;
+      vi.ring = ring;
+      vi.slot = m;
+      vi.s = s;
+      vi.upper = upper;
+      ids.push_back(b.add_vertex(p, vi));
     }
-    VertexInfo cap;
-    cap.part = Part::kMouthCap;
-    cap.ring = kMouthRingCount;
-    f.mouth_cap = b.add_vertex({0.0, d.mouth_y, cavity_z + kCavityCapOffset}, cap);
-    for (int ring = 0; ring + 1 < kMouthRingCount; ++ring)
-      b.join_rings(rs.rings[static_cast<size_t>(ring)], rs.rings[static_cast<size_t>(ring + 1)]);
-    const auto& last = rs.rings.back();
-    for (int m = 0; m < n; ++m) b.add_triangle(last[static_cast<size_t>(m)], f.mouth_cap, last[static_cast<size_t>((m + 1) % n)]);
+    rs.rings.push_back(std::move(ids));
   }
+  for (int m = 0; m < n; ++m) {
+    double s;
+    bool upper;
+    slot_position(m, n, s, upper);
+    f.info[static_cast<size_t>(rs.rings[0][static_cast<size_t>(m)])].ring = kMouthBorder;
+    f.info[static_cast<size_t>(rs.rings[0][static_cast<size_t>(m)])].slot = m;
+    f.info[static_cast<size_t>(rs.rings[0][static_cast<size_t>(m)])].s = s;
+    f.info[static_cast<size_t>(rs.rings[0][static_cast<size_t>(m)])].upper = upper;
+  }
+  VertexInfo cap;
+  cap.part = Part::kMouthCap;
+  cap.ring = kMouthRingCount;
+  f.mouth_cap = b.add_vertex({0.0, d.mouth_y, cavity_z + kCavityCapOffset}, cap);
+  for (int ring = 0; ring + 1 < kMouthRingCount; ++ring)
+    b.join_rings(rs.rings[static_cast<size_t>(ring)], rs.rings[static_cast<size_t>(ring + 1)]);
+  const auto& last = rs.rings.back();
+  for (int m = 0; m < n; ++m) b.add_triangle(last[static_cast<size_t>(m)], f.mouth_cap, last[static_cast<size_t>((m + 1) % n)]);
+}
 
-  // The eyes: orbit skin rings from the hole's border to the lid, lid rings on spheres around the
-  // eyeball center, the last one the eye opening's border.
-  for (int e = 0; e < 2; ++e) {
-    const double side = e == 0 ? -1.0 : 1.0;
-    // The eyeball's front sits 0.25 cm behind the head's ellipsoid (before the face's relief).
-    const double base_z = d.head_radius_z * std::sqrt(1.0 - std::pow(d.eye_x / d.head_radius_x, 2) -
-                                                      std::pow((d.eye_y - d.head_center_y) / d.head_radius_y, 2));
-    const Eigen::Vector3d center(side * d.eye_x, d.eye_y, base_z - 0.25 - d.eyeball_radius);
-    f.eye_center[static_cast<size_t>(e)] = center;
-    const Hole& h = holes[1 + e];
-    RingSet& rs = f.eyes[static_cast<size_t>(e)];
-    rs.rings.push_back(hole_border(f, h.c0, h.c1, h.r0, h.r1));
-    rs.ring_size = static_cast<int>(rs.rings[0].size());
-    const int n = rs.ring_size;
-    auto lid_point = [&](int ring, double s, bool upper) {
-      const LidRing& lr = kLidRings[ring - kEyeLid0];
-      const double sigma = 2.0 * s - 1.0;
-      const bool medial = sigma * side < 0.0;  // the nose is toward x = 0
-      const double alpha = deg(medial ? lr.medial_deg : lr.lateral_deg) * sigma;
-      const double beta = deg(upper ? lr.upper_deg : -lr.lower_deg) * lid_profile(sigma);
-      const double radius = d.eyeball_radius + lr.gap;
-      return Eigen::Vector3d(center + radius * Eigen::Vector3d(std::sin(alpha) * std::cos(beta), std::sin(beta),
-                                                               std::cos(alpha) * std::cos(beta)));
-    };
-    for (int ring = 0; ring < kEyeRingCount; ++ring)
-      f.eye_ring_radius[static_cast<size_t>(ring)] = ring >= kEyeLid0 ? d.eyeball_radius + kLidRings[ring - kEyeLid0].gap : 0.0;
-    for (int ring = 1; ring < kEyeRingCount; ++ring) {
-      std::vector<int> ids;
-      for (int m = 0; m < n; ++m) {
-        double s;
-        bool upper;
-        slot_position(m, n, s, upper);
-        Eigen::Vector3d p;
-        if (ring < kEyeLid0) {
-          const double t = static_cast<double>(ring) / kEyeLid0;
-          const Eigen::Vector3d border = b.points[static_cast<size_t>(rs.rings[0][static_cast<size_t>(m)])];
-          const Eigen::Vector3d lid = lid_point(kEyeLid0, s, upper);
-          p = (1.0 - t) * border + t * lid;
-          p.z() = (1.0 - t * t) * f.head_z(p.x(), p.y()) + t * t * lid.z();
-        } else {
-          p = lid_point(ring, s, upper);
-        }
-        VertexInfo vi;
-        vi.part = Part::kEye;
-        vi.ring = ring;
-        vi.slot = m;
-        vi.s = s;
-        vi.upper = upper;
-        vi.eye = e;
-        ids.push_back(b.add_vertex(p, vi));
-      }
-      rs.rings.push_back(std::move(ids));
-    }
+// Eye e: orbit skin rings from the hole's border to the lid, lid rings on spheres around the eyeball
+// center, the last one the eye opening's border.
+void add_eye(Builder& b, const Hole& h, int e) {
+  FaceLayout& f = b.f;
+  const FaceDimensions& d = f.dims;
+  const double side = e == 0 ? -1.0 : 1.0;
+  // The eyeball's front sits 0.25 cm behind the head's ellipsoid (before the face's relief).
+  const double base_z = d.head_radius_z * std::sqrt(1.0 - std::pow(d.eye_x / d.head_radius_x, 2) -
+                                                    std::pow((d.eye_y - d.head_center_y) / d.head_radius_y, 2));
+  const Eigen::Vector3d center(side * d.eye_x, d.eye_y, base_z - 0.25 - d.eyeball_radius);
+  f.eye_center[static_cast<size_t>(e)] = center;
+  RingSet& rs = f.eyes[static_cast<size_t>(e)];
+  rs.rings.push_back(hole_border(f, h.c0, h.c1, h.r0, h.r1));
+  rs.ring_size = static_cast<int>(rs.rings[0].size());
+  const int n = rs.ring_size;
+  auto lid_point = [&](int ring, double s, bool upper) {
+    const LidRing& lr = kLidRings[ring - kEyeLid0];
+    const double sigma = 2.0 * s - 1.0;
+    const bool medial = sigma * side < 0.0;  // the nose is toward x = 0
+    const double alpha = deg(medial ? lr.medial_deg : lr.lateral_deg) * sigma;
+    const double beta = deg(upper ? lr.upper_deg : -lr.lower_deg) * lid_profile(sigma);
+    const double radius = d.eyeball_radius + lr.gap;
+    return Eigen::Vector3d(center + radius * Eigen::Vector3d(std::sin(alpha) * std::cos(beta), std::sin(beta),
+                                                             std::cos(alpha) * std::cos(beta)));
+  };
+  for (int ring = 0; ring < kEyeRingCount; ++ring)
+    f.eye_ring_radius[static_cast<size_t>(ring)] = ring >= kEyeLid0 ? d.eyeball_radius + kLidRings[ring - kEyeLid0].gap : 0.0;
+  for (int ring = 1; ring < kEyeRingCount; ++ring) {
+    std::vector<int> ids;
     for (int m = 0; m < n; ++m) {
       double s;
       bool upper;
       slot_position(m, n, s, upper);
-      VertexInfo& vi = f.info[static_cast<size_t>(rs.rings[0][static_cast<size_t>(m)])];
-      vi.ring = kEyeBorder;
+      Eigen::Vector3d p;
+      if (ring < kEyeLid0) {
+        const double t = static_cast<double>(ring) / kEyeLid0;
+        const Eigen::Vector3d border = b.points[static_cast<size_t>(rs.rings[0][static_cast<size_t>(m)])];
+        const Eigen::Vector3d lid = lid_point(kEyeLid0, s, upper);
+        p = (1.0 - t) * border + t * lid;
+        p.z() = (1.0 - t * t) * f.head_z(p.x(), p.y()) + t * t * lid.z();
+      } else {
+        p = lid_point(ring, s, upper);
+      }
+      VertexInfo vi;
+      vi.part = Part::kEye;
+      vi.ring = ring;
       vi.slot = m;
       vi.s = s;
       vi.upper = upper;
       vi.eye = e;
+      ids.push_back(b.add_vertex(p, vi));
     }
-    for (int ring = 0; ring + 1 < kEyeRingCount; ++ring)
-      b.join_rings(rs.rings[static_cast<size_t>(ring)], rs.rings[static_cast<size_t>(ring + 1)]);
+    rs.rings.push_back(std::move(ids));
   }
-  f.skin_count = static_cast<int>(b.points.size());
-  f.skin_triangle_count = static_cast<int>(b.tris.size());
-
-  // The eyeballs: spheres with their poles on the Z axis (the front pole is the pupil's center).
-  for (int e = 0; e < 2; ++e) {
-    const Eigen::Vector3d& center = f.eye_center[static_cast<size_t>(e)];
-    VertexInfo vi;
-    vi.part = Part::kEyeball;
+  for (int m = 0; m < n; ++m) {
+    double s;
+    bool upper;
+    slot_position(m, n, s, upper);
+    VertexInfo& vi = f.info[static_cast<size_t>(rs.rings[0][static_cast<size_t>(m)])];
+    vi.ring = kEyeBorder;
+    vi.slot = m;
+    vi.s = s;
+    vi.upper = upper;
     vi.eye = e;
-    f.eyeball_begin[static_cast<size_t>(e)] = static_cast<int>(b.points.size());
-    const int front = b.add_vertex(center + Eigen::Vector3d(0, 0, d.eyeball_radius), vi);
-    std::vector<std::vector<int>> lat;
-    for (int r = 1; r < kEyeballRows; ++r) {
-      const double theta = kPi * r / kEyeballRows;
-      std::vector<int> ids;
-      for (int c = 0; c < kEyeballColumns; ++c) {
-        const double phi = 2.0 * kPi * c / kEyeballColumns;
-        ids.push_back(b.add_vertex(center + d.eyeball_radius * Eigen::Vector3d(std::sin(theta) * std::cos(phi),
-                                                                                std::sin(theta) * std::sin(phi),
-                                                                                std::cos(theta)),
-                                   vi));
-      }
-      lat.push_back(std::move(ids));
-    }
-    const int back = b.add_vertex(center - Eigen::Vector3d(0, 0, d.eyeball_radius), vi);
-    for (int c = 0; c < kEyeballColumns; ++c) {
-      const size_t c0 = static_cast<size_t>(c), c1 = static_cast<size_t>((c + 1) % kEyeballColumns);
-      b.add_triangle(front, lat[0][c0], lat[0][c1]);
-      for (size_t r = 0; r + 1 < lat.size(); ++r) b.add_quad(lat[r][c0], lat[r + 1][c0], lat[r + 1][c1], lat[r][c1]);
-      b.add_triangle(lat.back()[c0], back, lat.back()[c1]);
-    }
-    f.eyeball_count = static_cast<int>(b.points.size()) - f.eyeball_begin[static_cast<size_t>(e)];
   }
+  for (int ring = 0; ring + 1 < kEyeRingCount; ++ring)
+    b.join_rings(rs.rings[static_cast<size_t>(ring)], rs.rings[static_cast<size_t>(ring + 1)]);
+}
 
+// Eyeball e: a sphere with its poles on the Z axis (the front pole is the pupil's center).
+void add_eyeball(Builder& b, int e) {
+  FaceLayout& f = b.f;
+  const FaceDimensions& d = f.dims;
+  const Eigen::Vector3d& center = f.eye_center[static_cast<size_t>(e)];
+  VertexInfo vi;
+  vi.part = Part::kEyeball;
+  vi.eye = e;
+  f.eyeball_begin[static_cast<size_t>(e)] = static_cast<int>(b.points.size());
+  const int front = b.add_vertex(center + Eigen::Vector3d(0, 0, d.eyeball_radius), vi);
+  std::vector<std::vector<int>> lat;
+  for (int r = 1; r < kEyeballRows; ++r) {
+    const double theta = kPi * r / kEyeballRows;
+    std::vector<int> ids;
+    for (int c = 0; c < kEyeballColumns; ++c) {
+      const double phi = 2.0 * kPi * c / kEyeballColumns;
+      ids.push_back(b.add_vertex(center + d.eyeball_radius * Eigen::Vector3d(std::sin(theta) * std::cos(phi),
+                                                                              std::sin(theta) * std::sin(phi),
+                                                                              std::cos(theta)),
+                                 vi));
+    }
+    lat.push_back(std::move(ids));
+  }
+  const int back = b.add_vertex(center - Eigen::Vector3d(0, 0, d.eyeball_radius), vi);
+  for (int c = 0; c < kEyeballColumns; ++c) {
+    const size_t c0 = static_cast<size_t>(c), c1 = static_cast<size_t>((c + 1) % kEyeballColumns);
+    b.add_triangle(front, lat[0][c0], lat[0][c1]);
+    for (size_t r = 0; r + 1 < lat.size(); ++r) b.add_quad(lat[r][c0], lat[r + 1][c0], lat[r + 1][c1], lat[r][c1]);
+    b.add_triangle(lat.back()[c0], back, lat.back()[c1]);
+  }
+  f.eyeball_count = static_cast<int>(b.points.size()) - f.eyeball_begin[static_cast<size_t>(e)];
+}
+
+// The built points and triangles as the layout's neutral and triangle matrices.
+void store_mesh(Builder& b) {
+  FaceLayout& f = b.f;
   f.neutral.resize(static_cast<Eigen::Index>(b.points.size()), 3);
   for (size_t i = 0; i < b.points.size(); ++i) f.neutral.row(static_cast<Eigen::Index>(i)) = b.points[i].transpose();
   f.triangles.resize(static_cast<Eigen::Index>(b.tris.size()), 3);
   for (size_t i = 0; i < b.tris.size(); ++i) f.triangles.row(static_cast<Eigen::Index>(i)) = b.tris[i].transpose();
+}
+
+}  // namespace
+
+FaceLayout build_face_layout() {
+  FaceLayout f;
+  Builder b{f, {}, {}};
+  grid_angles(f);
+  const std::array<Hole, 3> holes = face_holes(f);
+  add_head_vertices(b, holes);
+  add_head_faces(b, holes);
+  add_mouth(b, holes[0]);
+  for (int e = 0; e < 2; ++e) add_eye(b, holes[static_cast<size_t>(1 + e)], e);
+  f.skin_count = static_cast<int>(b.points.size());
+  f.skin_triangle_count = static_cast<int>(b.tris.size());
+  for (int e = 0; e < 2; ++e) add_eyeball(b, e);
+  store_mesh(b);
   return f;
 }
 

@@ -127,34 +127,42 @@ Eigen::Vector3d rotate_about_x(const Eigen::Vector3d& p, double y0, double z0, d
   return {p.x(), y0 + dy * c - dz * s, z0 + dy * s + dz * c};
 }
 
-}  // namespace
+// The pieces the shapes are made of (the fields' weights, bumps on the skin, lid motion on the eye
+// spheres, the jaw's rotation, lip rolls), and the shapes they make, added to the set region by region.
+class FaceShapeBuilder {
+ public:
+  explicit FaceShapeBuilder(ShapeSet& s) : set(s), f(s.layout), fl(s.fields), d(f.dims), ym(d.mouth_y) {}
+  FaceShapeBuilder(const FaceShapeBuilder&) = delete;
+  FaceShapeBuilder& operator=(const FaceShapeBuilder&) = delete;
 
-void build_face_shapes(const FaceLayout& f, std::vector<std::string>& names, std::vector<Vertices>& deltas) {
-  ShapeSet set(f);
-  const Fields& fl = set.fields;
-  const FaceDimensions& d = f.dims;
-  const double ym = d.mouth_y;
-  auto skin = [&](int v) { return fl.skin[static_cast<size_t>(v)]; };
-  auto lower = [&](int v) { return fl.lower[static_cast<size_t>(v)]; };
-  auto upper = [&](int v) { return 1.0 - fl.lower[static_cast<size_t>(v)]; };
-  auto jaw = [&](int v) { return fl.jaw[static_cast<size_t>(v)]; };
+  void add_brows_eyes_cheeks_nose();
+  void add_jaw();
+  void add_mouth();
+  void add_more();
+
+ private:
+  using Delta = std::function<Eigen::Vector3d(int, const Eigen::Vector3d&)>;
+
+  double skin(int v) const { return fl.skin[static_cast<size_t>(v)]; }
+  double lower(int v) const { return fl.lower[static_cast<size_t>(v)]; }
+  double upper(int v) const { return 1.0 - fl.lower[static_cast<size_t>(v)]; }
+  double jaw(int v) const { return fl.jaw[static_cast<size_t>(v)]; }
   // A bump on the skin: displacement `disp` times the bump's weight.
-  auto skin_bump = [&](double cx, double rx, double cy, double ry, Eigen::Vector3d disp) {
-    return [=, &fl](int v, const Eigen::Vector3d& p) -> Eigen::Vector3d {
+  Delta skin_bump(double cx, double rx, double cy, double ry, Eigen::Vector3d disp) const {
+    return [=, &fl = fl](int v, const Eigen::Vector3d& p) -> Eigen::Vector3d {
       return fl.skin[static_cast<size_t>(v)] * bump(p.x(), p.y(), cx, rx, cy, ry) * disp;
     };
-  };
-  using Delta = std::function<Eigen::Vector3d(int, const Eigen::Vector3d&)>;
-  auto sum = [](Delta a, Delta b) -> Delta { return [a, b](int v, const Eigen::Vector3d& p) { return Eigen::Vector3d(a(v, p) + b(v, p)); }; };
-  auto mirror = [](double side, Eigen::Vector3d disp) { return Eigen::Vector3d(side * disp.x(), disp.y(), disp.z()); };
+  }
+  static Delta sum(Delta a, Delta b) { return [a, b](int v, const Eigen::Vector3d& p) { return Eigen::Vector3d(a(v, p) + b(v, p)); }; }
+  static Eigen::Vector3d mirror(double side, Eigen::Vector3d disp) { return Eigen::Vector3d(side * disp.x(), disp.y(), disp.z()); }
 
   // --- The eyes: lid vertices move on their spheres around the eyeball center. ---------------------
-  // Ring weights of the upper and lower lid's motion (0 at the hole's border, 1 at the margin).
-  const double lid_weight[kEyeRingCount] = {0.0, 0.06, 0.18, 0.3, 0.55, 0.8, 1.0, 1.0};
   // Elevation changes (degrees, times the lid profile so the canthi stay) of the upper and lower lid,
   // and an azimuth change (degrees, + toward +X).
-  auto lids = [&](int eye, double upper_deg, double lower_deg, double azimuth_deg) -> Delta {
-    return [=, &f](int v, const Eigen::Vector3d& p) -> Eigen::Vector3d {
+  Delta lids(int eye, double upper_deg, double lower_deg, double azimuth_deg) const {
+    // Ring weights of the upper and lower lid's motion (0 at the hole's border, 1 at the margin).
+    const double lid_weight[kEyeRingCount] = {0.0, 0.06, 0.18, 0.3, 0.55, 0.8, 1.0, 1.0};
+    return [=, &f = f](int v, const Eigen::Vector3d& p) -> Eigen::Vector3d {
       const VertexInfo& vi = f.info[static_cast<size_t>(v)];
       if (vi.part != Part::kEye || vi.eye != eye) return Eigen::Vector3d::Zero();
       const double sigma = 2.0 * vi.s - 1.0;
@@ -165,20 +173,13 @@ void build_face_shapes(const FaceLayout& f, std::vector<std::string>& names, std
       const Eigen::Vector3d moved(r * std::sin(a) * std::cos(b), r * std::sin(b), r * std::cos(a) * std::cos(b));
       return moved - q;
     };
-  };
-  const int kR = 0, kL = 1;
-
-  // --- The jaw: a rotation about the hinge, weighted by the jaw field. -----------------------------
-  const double jaw_angle = deg(20.0);
-  Delta jaw_open = [&](int v, const Eigen::Vector3d& p) -> Eigen::Vector3d {
-    if (jaw(v) == 0.0) return Eigen::Vector3d(Eigen::Vector3d::Zero());
-    return rotate_about_x(p, d.jaw_hinge_y, d.jaw_hinge_z, jaw(v) * jaw_angle) - p;
-  };
+  }
+  static constexpr int kR = 0, kL = 1;
 
   // --- The lips: a roll about an axis along X inside the lip. --------------------------------------
-  const MouthTable roll_table = {0, 0, 0, 0, 0.35, 0.65, 0.9, 1, 1, 1, 1, 1, 0.7, 0.4, 0.1, 0, 0, 0, 0, 0};
-  auto roll = [&](bool upper_lip, double angle_deg, double lift) -> Delta {
-    return [=, &f, &fl](int v, const Eigen::Vector3d& p) -> Eigen::Vector3d {
+  Delta roll(bool upper_lip, double angle_deg, double lift) const {
+    const MouthTable roll_table = {0, 0, 0, 0, 0.35, 0.65, 0.9, 1, 1, 1, 1, 1, 0.7, 0.4, 0.1, 0, 0, 0, 0, 0};
+    return [=, &f = f, &fl = fl, ym = ym](int v, const Eigen::Vector3d& p) -> Eigen::Vector3d {
       const VertexInfo& vi = f.info[static_cast<size_t>(v)];
       if (vi.part != Part::kMouth) return Eigen::Vector3d::Zero();
       const double half = upper_lip ? 1.0 - fl.lower[static_cast<size_t>(v)] : fl.lower[static_cast<size_t>(v)];
@@ -189,13 +190,29 @@ void build_face_shapes(const FaceLayout& f, std::vector<std::string>& names, std
       const double pivot_z = f.head_z(p.x(), pivot_y) - 0.15;
       return rotate_about_x(p, pivot_y, pivot_z, w * deg(angle_deg)) - p + Eigen::Vector3d(0, w * lift, 0);
     };
+  }
+  std::function<double(const Eigen::Vector3d&)> around_mouth(double rx, double ry, double amount) const {
+    return [rx, ry, amount, ym = ym](const Eigen::Vector3d& p) { return amount * bump(p.x(), p.y(), 0.0, rx, ym, ry); };
+  }
+
+  ShapeSet& set;
+  const FaceLayout& f;
+  const Fields& fl;
+  const FaceDimensions& d;
+  const double ym;
+
+  // --- The jaw: a rotation about the hinge, weighted by the jaw field. -----------------------------
+  const double jaw_angle = deg(20.0);
+  const Delta jaw_open = [this](int v, const Eigen::Vector3d& p) -> Eigen::Vector3d {
+    if (jaw(v) == 0.0) return Eigen::Vector3d(Eigen::Vector3d::Zero());
+    return rotate_about_x(p, d.jaw_hinge_y, d.jaw_hinge_z, jaw(v) * jaw_angle) - p;
   };
   const MouthTable lips_table = {0, 0, 0, 0, 0.85, 1, 1, 1, 1, 1, 1, 1, 0.8, 0.6, 0.35, 0.15, 0, 0, 0, 0};
-  auto around_mouth = [=](double rx, double ry, double amount) {
-    return [=](const Eigen::Vector3d& p) { return amount * bump(p.x(), p.y(), 0.0, rx, ym, ry); };
-  };
+};
 
-  // ARKit's 52, in ARKit's order.
+// ARKit's 52, in ARKit's order: the brows, the eyes, the cheeks and the nose.
+void FaceShapeBuilder::add_brows_eyes_cheeks_nose() {
+
   set.add("browInnerUp", sum(skin_bump(1.2, 1.8, 3.4, 1.5, {0, 0.55, 0.05}), skin_bump(-1.2, 1.8, 3.4, 1.5, {0, 0.55, 0.05})));
   set.add("browDown_L", skin_bump(2.8, 2.3, 3.3, 1.5, {-0.15, -0.45, 0.12}));
   set.add("browDown_R", skin_bump(-2.8, 2.3, 3.3, 1.5, {0.15, -0.45, 0.12}));
@@ -225,10 +242,18 @@ void build_face_shapes(const FaceLayout& f, std::vector<std::string>& names, std
             sum(skin_bump(side * 1.05, 1.0, -2.3, 1.3, mirror(side, {0.05, 0.38, 0.05})),
                 skin_bump(side * 1.0, 0.9, 0.2, 1.2, {0, 0.12, -0.05})));
   }
+}
+
+// The jaw.
+void FaceShapeBuilder::add_jaw() {
   set.add("jawOpen", jaw_open);
   set.add("jawForward", [&](int v, const Eigen::Vector3d&) { return Eigen::Vector3d(0, 0, 0.6 * jaw(v)); });
   set.add("jawLeft", [&](int v, const Eigen::Vector3d&) { return Eigen::Vector3d(0.7 * jaw(v), 0, 0); });
   set.add("jawRight", [&](int v, const Eigen::Vector3d&) { return Eigen::Vector3d(-0.7 * jaw(v), 0, 0); });
+}
+
+// The mouth and the tongue.
+void FaceShapeBuilder::add_mouth() {
   // Funnel: the lips open into an O and flare forward; pucker: they push forward, pressed and narrow.
   set.add("mouthFunnel", sum(roll(true, -20.0, 0.0), [&, roll_lower = roll(false, 20.0, 0.0)](int v, const Eigen::Vector3d& p) {
             const double w = fl.mouth_mask(v, lips_table, around_mouth(4.5, 3.2, 0.3));
@@ -302,8 +327,10 @@ void build_face_shapes(const FaceLayout& f, std::vector<std::string>& names, std
     return Eigen::Vector3d(lower(v) * (floor * Eigen::Vector3d(0, 0.45, 1.4) + lip * Eigen::Vector3d(0, -0.2, 0.3)) +
                            0.35 * jaw_open(v, p));
   });
+}
 
-  // Eight more that real rigs have.
+// Eight more that real rigs have.
+void FaceShapeBuilder::add_more() {
   set.add("mouthRollOutUpper", roll(true, -40.0, 0.0));
   set.add("mouthRollOutLower", roll(false, 40.0, 0.0));
   set.add("cheekRaiser_L", skin_bump(3.3, 2.2, -3.0, 2.2, {0.1, 0.35, 0.25}));
@@ -315,7 +342,20 @@ void build_face_shapes(const FaceLayout& f, std::vector<std::string>& names, std
     return Eigen::Vector3d(w * Eigen::Vector3d(0, 0.2 * upper(v) - 0.25 * lower(v), 0));
   });
   set.add("jawClench", sum(skin_bump(5.6, 1.6, -5.5, 2.2, {0.3, 0, 0.05}), skin_bump(-5.6, 1.6, -5.5, 2.2, {-0.3, 0, 0.05})));
+}
 
+}  // namespace
+
+void build_face_shapes(const FaceLayout& f, std::vector<std::string>& names, std::vector<Vertices>& deltas) {
+  ShapeSet set(f);
+  {
+    FaceShapeBuilder shapes(set);
+    // ARKit's 52, in ARKit's order, then eight more.
+    shapes.add_brows_eyes_cheeks_nose();
+    shapes.add_jaw();
+    shapes.add_mouth();
+    shapes.add_more();
+  }
   names = std::move(set.names);
   deltas = std::move(set.deltas);
 }
