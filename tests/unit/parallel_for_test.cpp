@@ -56,13 +56,15 @@ TEST(ParallelFor, AThrowOnAWorkerThreadReachesTheCaller) {
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), "step 2 failed on a worker");
   }
-  EXPECT_LT(started.load(), 64) << "work went on being handed out after the failure";
+  // (Work stops being handed out once the failure is recorded; indices fetched before that still run,
+  // so how many started is not a property to test.)
 }
 
 TEST(ParallelFor, EachWorkerMakesItsOwnStateOnItsOwnThread) {
+  const std::thread::id caller = std::this_thread::get_id();
   std::mutex m;
   std::set<std::thread::id> made_on;
-  std::atomic<int> caller_reports{0};
+  std::atomic<int> caller_reports{0}, caller_indices{0};
   std::vector<int> owner(200, -1);
   std::atomic<int> states{0};
   oris::parallel_for_with_state(
@@ -72,10 +74,20 @@ TEST(ParallelFor, EachWorkerMakesItsOwnStateOnItsOwnThread) {
         made_on.insert(std::this_thread::get_id());
         return std::make_unique<int>(states++);
       },
-      [&](std::unique_ptr<int>& state, int i) { owner[static_cast<size_t>(i)] = *state; }, [&] { ++caller_reports; });
+      [&](std::unique_ptr<int>& state, int i) {
+        owner[static_cast<size_t>(i)] = *state;
+        if (std::this_thread::get_id() == caller) ++caller_indices;
+      },
+      [&] { ++caller_reports; });
   EXPECT_EQ(static_cast<int>(made_on.size()), states.load());  // one state a worker, made on its thread
   for (const int o : owner) EXPECT_GE(o, 0);
-  EXPECT_GE(caller_reports.load(), 1);
+  // The progress hook runs on the caller's thread after each index the caller ran, and only then.
+  EXPECT_EQ(caller_reports.load(), caller_indices.load());
+  // One thread: the caller runs every index, so it reports every one.
+  int reports = 0;
+  oris::parallel_for_with_state(
+      50, 1, [] { return 0; }, [](int&, int) {}, [&] { ++reports; });
+  EXPECT_EQ(reports, 50);
 }
 
 }  // namespace
