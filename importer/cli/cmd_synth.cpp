@@ -123,13 +123,11 @@ int run_synth(int argc, char** argv) {
   }
   if (!quiet && !map.undriven_shapes.empty())
     std::fprintf(stderr, "note: %zu shapes of the rig have no column and stay at 0\n", map.undriven_shapes.size());
-  // Weights are about 0..1 (ARKit's are in [0, 1]); past +-1000 a value is a mistake whose mesh would only
-  // fail later, as a truth.pc2 of non-finite floats.
   for (Eigen::Index r = 0; r < table.values.rows(); ++r)
     for (Eigen::Index c = 0; c < table.values.cols(); ++c)
-      if (!map.shapes_of_column[static_cast<size_t>(c)].empty() && std::abs(table.values(r, c)) > 1000.0)
+      if (!map.shapes_of_column[static_cast<size_t>(c)].empty() && std::abs(table.values(r, c)) > kMaxWeightMagnitude)
         throw InputError(weights_path, "line " + std::to_string(r + 2) + ", column " + table.names[static_cast<size_t>(c)],
-                         "expected a weight within +-1000, got " + message_number(table.values(r, c)));
+                         "expected a weight within +-" + message_number(kMaxWeightMagnitude) + ", got " + message_number(table.values(r, c)));
   const Eigen::MatrixXd weights = rig_weights_from_table(table, map, rig.shape_count());
 
   std::vector<Camera> cameras;

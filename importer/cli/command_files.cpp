@@ -6,7 +6,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <optional>
+#include <vector>
 
 #include "arg_parser.h"
 #include "oris/importer/atomic_file.h"
@@ -61,23 +61,34 @@ void check_output_folder(const std::string& what, const std::string& path) {
                                    "\": " + std::strerror(errno));
 }
 
-
-// A folder that check() may create: its nearest existing ancestor must be a folder this user can write.
-void check_creatable_folder(const std::string& what, const std::string& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0) {
-    if (!S_ISDIR(st.st_mode)) throw InputError(path, "", "expected a folder to write " + what + " in, found a file");
-    if (::access(path.c_str(), W_OK | X_OK) != 0)
-      throw InputError(path, "", "expected a folder this user can write " + what + " in: " + std::strerror(errno));
-    return;
+// The folders from `path` up to the nearest one that exists, outermost first (empty when `path`
+// exists); `existing` gets that nearest existing path.
+std::vector<fs::path> missing_folders(const std::string& path, fs::path& existing) {
+  fs::path p = fs::absolute(path).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();  // "shot/"
+  std::vector<fs::path> missing;
+  std::error_code ec;
+  while (!fs::exists(p, ec) && p.has_parent_path() && p != p.parent_path()) {
+    missing.insert(missing.begin(), p);
+    p = p.parent_path();
   }
-  fs::path ancestor = fs::absolute(path).lexically_normal();
-  if (ancestor.filename().empty()) ancestor = ancestor.parent_path();  // "shot/"
-  while (ancestor.has_parent_path() && ancestor != ancestor.parent_path() && ::stat(ancestor.c_str(), &st) != 0)
-    ancestor = ancestor.parent_path();
-  if (!S_ISDIR(st.st_mode) || ::access(ancestor.c_str(), W_OK | X_OK) != 0)
-    throw InputError(path, "", "expected a folder that can be created for " + what + ", \"" + ancestor.string() +
-                                   "\" is " + (S_ISDIR(st.st_mode) ? "not writable" : "not a folder"));
+  existing = p;
+  return missing;
+}
+
+// A folder that check() may create: it, or its nearest existing ancestor, must be a folder this user
+// can write.
+void check_creatable_folder(const std::string& what, const std::string& path) {
+  fs::path existing;
+  const bool exists = missing_folders(path, existing).empty();
+  struct stat st {};
+  const bool folder = ::stat(existing.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+  if (exists && !folder) throw InputError(path, "", "expected a folder to write " + what + " in, found a file");
+  if (exists && ::access(existing.c_str(), W_OK | X_OK) != 0)
+    throw InputError(path, "", "expected a folder this user can write " + what + " in: " + std::strerror(errno));
+  if (!folder || ::access(existing.c_str(), W_OK | X_OK) != 0)
+    throw InputError(path, "", "expected a folder that can be created for " + what + ", \"" + existing.string() +
+                                   "\" is " + (folder ? "not writable" : "not a folder"));
 }
 
 }  // namespace
@@ -127,17 +138,12 @@ void CommandFiles::check() {
   }
   for (const Entry& folder : folders_) check_creatable_folder(folder.what, folder.path);
   for (const Entry& folder : folders_) {
-    std::vector<fs::path> missing;
-    fs::path start = fs::absolute(folder.path).lexically_normal();
-    if (start.filename().empty()) start = start.parent_path();  // "shot/"
-    for (fs::path p = start; !p.empty() && !fs::exists(p) && p != p.parent_path();
-         p = p.parent_path())
-      missing.push_back(p);
-    for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    fs::path existing;
+    for (const fs::path& p : missing_folders(folder.path, existing)) {
       std::error_code ec;
-      if (!fs::create_directory(*it, ec) && ec)
+      if (!fs::create_directory(p, ec) && ec)
         throw InputError(folder.path, "", "expected a folder that can be created: " + ec.message());
-      created_folders_.push_back(it->string());
+      created_folders_.push_back(p.string());
     }
   }
   for (const Entry& out : outputs_) {

@@ -9,12 +9,11 @@
 #include "json_fields.h"
 #include "oris/importer/atomic_file.h"
 #include "oris/importer/input_error.h"
+#include "oris/importer/weights_table.h"
 
 namespace oris {
 
 namespace {
-
-constexpr double kMaxOverrideMagnitude = 1000.0;
 
 using json::element_path;
 using json::JsonField;
@@ -71,12 +70,10 @@ void validate_overrides(const Overrides& overrides, const std::string& file) {
       const WeightOverride& o = layer.overrides[i];
       const std::string path = override_path(l, i);
       if (o.target.empty()) throw InputError(file, member_path(path, "target"), "expected a target name");
-      // Weights are about 0..1; stacked layers multiply, so a value past +-1000 is a mistake that would
-      // only show as a mesh of infinite size.
       for (const auto& [field, v] : {std::pair{"value", o.value}, std::pair{"amount", o.amount}})
-        if (!std::isfinite(v) || std::abs(v) > kMaxOverrideMagnitude)
+        if (!std::isfinite(v) || std::abs(v) > kMaxWeightMagnitude)
           throw InputError(file, member_path(path, field),
-                           "expected a finite number within +-" + message_number(kMaxOverrideMagnitude) + ", got " +
+                           "expected a finite number within +-" + message_number(kMaxWeightMagnitude) + ", got " +
                                message_number(v));
       if (o.frames && (*o.frames)[0] > (*o.frames)[1])
         throw InputError(file, member_path(path, "frames"),
