@@ -330,6 +330,136 @@ inline void base_chunk(const float* mean, const int16_t* basis16, size_t columns
     base_chunk_baseline(mean, basis16, columns16, basis8, columns8, floats, w, j0, j1, out);
 }
 
+// The header's fields (formats.md, "The corrective stream").
+struct StreamHeader {
+  uint32_t frames = 0, vertices = 0, rank = 0, int16_columns = 0, residual_bytes = 0;
+  float grid_step = 0;
+};
+
+// Byte sizes of the sections after the header, in 64 bits: every count is bounded above (2^24 frames and
+// vertices, 1024 columns), so no product comes near 2^64.
+struct StreamSections {
+  uint64_t floats = 0;  // 3C
+  uint64_t mean = 0, scale = 0, basis16 = 0, basis8 = 0, coefficients = 0, offsets = 0, total = 0;
+};
+
+StreamSections sections_of(const StreamHeader& h) {
+  StreamSections s;
+  s.floats = 3 * uint64_t(h.vertices);
+  s.mean = 4 * s.floats;
+  s.scale = 4 * uint64_t(h.rank);
+  s.basis16 = 2 * uint64_t(h.int16_columns) * s.floats;
+  s.basis8 = uint64_t(h.rank - h.int16_columns) * s.floats;
+  s.coefficients = 4 * uint64_t(h.frames) * h.rank;
+  s.offsets = 4 * (uint64_t(h.frames) + 1);
+  s.total = kHeaderBytes + s.mean + s.scale + s.basis16 + s.basis8 + s.coefficients + s.offsets + uint64_t(h.residual_bytes);
+  return s;
+}
+
+// Reads and checks the header, and that `size` is exactly what its counts need. "" or the problem.
+std::string read_header(const uint8_t* data, size_t size, StreamHeader& h) {
+  if (!data && size > 0) return "no data";
+  if (size < kHeaderBytes)
+    return "header: truncated, " + std::to_string(size) + " bytes, expected at least " + std::to_string(kHeaderBytes);
+  if (std::memcmp(data, "ORCS", 4) != 0) return "magic: expected \"ORCS\"";
+  const uint32_t version = load_u32(data + 4);
+  h.frames = load_u32(data + 8);
+  h.vertices = load_u32(data + 12);
+  h.rank = load_u32(data + 16);
+  h.int16_columns = load_u32(data + 20);
+  h.grid_step = load_f32(data + 24);
+  h.residual_bytes = load_u32(data + 28);
+  using S = CorrectiveStream;
+  if (version != S::kVersion) return "version: " + std::to_string(version) + ", expected " + std::to_string(S::kVersion);
+  if (h.frames < 1 || h.frames > S::kMaxFrames)
+    return "frame_count: " + std::to_string(h.frames) + ", expected 1 .. " + std::to_string(S::kMaxFrames);
+  if (h.vertices < 1 || h.vertices > S::kMaxVertices)
+    return "vertex_count: " + std::to_string(h.vertices) + ", expected 1 .. " + std::to_string(S::kMaxVertices);
+  if (h.rank > S::kMaxRank) return "rank: " + std::to_string(h.rank) + ", expected 0 .. " + std::to_string(S::kMaxRank);
+  if (h.int16_columns > h.rank)
+    return "int16_columns: " + std::to_string(h.int16_columns) + " > rank " + std::to_string(h.rank);
+  if (!std::isfinite(h.grid_step) || !(h.grid_step > 0))
+    return "grid_step_m: " + float_text(h.grid_step) + ", expected finite and > 0";
+  const uint64_t expected = sections_of(h).total;
+  if (uint64_t(size) < expected)
+    return "truncated: " + std::to_string(size) + " bytes, the header's counts need " + std::to_string(expected);
+  if (uint64_t(size) > expected)
+    return "trailing bytes: " + std::to_string(uint64_t(size) - expected) + " after the residual section (" +
+           std::to_string(expected) + " bytes expected)";
+  return "";
+}
+
+// "" when every value is finite, else "name[i]: value, expected finite" for the first that is not.
+std::string check_finite(const std::vector<float>& values, const char* name) {
+  for (size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      return std::string(name) + "[" + std::to_string(i) + "]: " + float_text(values[i]) + ", expected finite";
+  return "";
+}
+
+// The F x R coefficients, named by frame and column.
+std::string check_coefficients(const std::vector<float>& coefficients, uint32_t rank) {
+  for (size_t i = 0; i < coefficients.size(); ++i)
+    if (!std::isfinite(coefficients[i]))
+      return "coefficients[" + std::to_string(i / rank) + "][" + std::to_string(i % rank) + "]: " +
+             float_text(coefficients[i]) + ", expected finite";
+  return "";
+}
+
+// F + 1 offsets into the residual section: from 0, non-decreasing, ending at residual_bytes.
+std::string check_offsets(const std::vector<uint32_t>& offsets, uint32_t frames, uint32_t residual_bytes) {
+  if (offsets[0] != 0) return "residual_offsets[0]: " + std::to_string(offsets[0]) + ", expected 0";
+  for (size_t f = 1; f < offsets.size(); ++f)
+    if (offsets[f] < offsets[f - 1])
+      return "residual_offsets[" + std::to_string(f) + "]: " + std::to_string(offsets[f]) + " < residual_offsets[" +
+             std::to_string(f - 1) + "] " + std::to_string(offsets[f - 1]) + ", expected non-decreasing";
+  if (offsets[frames] != residual_bytes)
+    return "residual_offsets[" + std::to_string(frames) + "]: " + std::to_string(offsets[frames]) +
+           ", expected residual_bytes " + std::to_string(residual_bytes);
+  return "";
+}
+
+// Walks every frame's residual entries (counting them into `entries`) and bounds |delta| (mean + basis
+// part + residual) in double: a frame that could leave float32's range is rejected, so decode_frame's
+// outputs are always finite.
+std::string check_frames(const StreamHeader& h, const std::vector<float>& mean, const std::vector<float>& column_scale,
+                         const std::vector<float>& coefficients, const std::vector<uint32_t>& offsets,
+                         const std::vector<uint8_t>& residual_bytes, std::vector<uint32_t>& entries) {
+  double max_abs_mean = 0;
+  for (float m : mean) max_abs_mean = std::max(max_abs_mean, double(std::fabs(m)));
+  entries.resize(h.frames);
+  const uint8_t* residual = residual_bytes.empty() ? &kNoResidual : residual_bytes.data();
+  for (uint32_t f = 0; f < h.frames; ++f) {
+    const uint8_t* begin = residual + offsets[f];
+    const uint8_t* end = residual + offsets[f + 1];
+    ResidualReader reader(begin, end, h.vertices);
+    int64_t max_abs_q = 0;
+    uint32_t vertex = 0;
+    int32_t q[3];
+    if (reader.start())
+      while (!reader.done() && reader.next(vertex, q))
+        for (int32_t v : q) max_abs_q = std::max<int64_t>(max_abs_q, v < 0 ? -int64_t(v) : int64_t(v));
+    if (!reader.finish()) return describe(reader.walk(), f, h.vertices, uint64_t(end - begin));
+    entries[f] = reader.walk().entries;
+    double bound = max_abs_mean + double(max_abs_q) * double(h.grid_step);
+    const float* c = coefficients.data() + size_t(f) * h.rank;
+    for (uint32_t k = 0; k < h.rank; ++k)
+      bound += std::fabs(double(c[k]) * double(column_scale[k])) * (k < h.int16_columns ? 32768.0 : 128.0);
+    if (!(bound <= kMaxDeltaBoundM))
+      return "frame " + std::to_string(f) + ": its deltas could reach " + number_text(bound) +
+             " m (mean, coefficients x column_scale x basis, residual), expected at most 1e30";
+  }
+  return "";
+}
+
+// Copies `count` values from p into `values` and moves p past them.
+template <typename T>
+void take_section(const uint8_t*& p, uint64_t count, std::vector<T>& values) {
+  values.resize(size_t(count));
+  load_array(p, values.size(), values.data());
+  p += values.size() * sizeof(T);
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------------
@@ -341,118 +471,30 @@ bool CorrectiveStream::parse(const uint8_t* data, size_t size, std::string* erro
     if (error) *error = "corrective stream: " + message;
     return false;
   };
-  if (!data && size > 0) return fail("no data");
-  if (size < kHeaderBytes)
-    return fail("header: truncated, " + std::to_string(size) + " bytes, expected at least " +
-                std::to_string(kHeaderBytes));
-  if (std::memcmp(data, "ORCS", 4) != 0) return fail("magic: expected \"ORCS\"");
-  const uint32_t version = load_u32(data + 4);
-  const uint32_t frames = load_u32(data + 8);
-  const uint32_t vertices = load_u32(data + 12);
-  const uint32_t rank = load_u32(data + 16);
-  const uint32_t int16_columns = load_u32(data + 20);
-  const float grid_step = load_f32(data + 24);
-  const uint32_t residual_bytes = load_u32(data + 28);
-  if (version != kVersion)
-    return fail("version: " + std::to_string(version) + ", expected " + std::to_string(kVersion));
-  if (frames < 1 || frames > kMaxFrames)
-    return fail("frame_count: " + std::to_string(frames) + ", expected 1 .. " + std::to_string(kMaxFrames));
-  if (vertices < 1 || vertices > kMaxVertices)
-    return fail("vertex_count: " + std::to_string(vertices) + ", expected 1 .. " + std::to_string(kMaxVertices));
-  if (rank > kMaxRank) return fail("rank: " + std::to_string(rank) + ", expected 0 .. " + std::to_string(kMaxRank));
-  if (int16_columns > rank)
-    return fail("int16_columns: " + std::to_string(int16_columns) + " > rank " + std::to_string(rank));
-  if (!std::isfinite(grid_step) || !(grid_step > 0))
-    return fail("grid_step_m: " + float_text(grid_step) + ", expected finite and > 0");
-
-  // Section sizes in 64 bits: every count is bounded above (2^24 frames and vertices, 1024 columns), so no
-  // product comes near 2^64.
-  const uint64_t floats = 3 * uint64_t(vertices);
-  const uint64_t mean_bytes = 4 * floats;
-  const uint64_t scale_bytes = 4 * uint64_t(rank);
-  const uint64_t basis16_bytes = 2 * uint64_t(int16_columns) * floats;
-  const uint64_t basis8_bytes = uint64_t(rank - int16_columns) * floats;
-  const uint64_t coefficient_bytes = 4 * uint64_t(frames) * rank;
-  const uint64_t offset_bytes = 4 * (uint64_t(frames) + 1);
-  const uint64_t expected = kHeaderBytes + mean_bytes + scale_bytes + basis16_bytes + basis8_bytes +
-                            coefficient_bytes + offset_bytes + uint64_t(residual_bytes);
-  if (uint64_t(size) < expected)
-    return fail("truncated: " + std::to_string(size) + " bytes, the header's counts need " + std::to_string(expected));
-  if (uint64_t(size) > expected)
-    return fail("trailing bytes: " + std::to_string(uint64_t(size) - expected) + " after the residual section (" +
-                std::to_string(expected) + " bytes expected)");
-
+  StreamHeader h;
+  std::string problem = read_header(data, size, h);
+  if (!problem.empty()) return fail(problem);
   // Every section fits in `size` now, so these allocations are bounded by the input.
+  const StreamSections s = sections_of(h);
   const uint8_t* p = data + kHeaderBytes;
-  mean_.resize(size_t(floats));
-  load_array(p, mean_.size(), mean_.data());
-  p += mean_bytes;
-  for (size_t j = 0; j < mean_.size(); ++j)
-    if (!std::isfinite(mean_[j])) return fail("mean[" + std::to_string(j) + "]: " + float_text(mean_[j]) + ", expected finite");
-  column_scale_.resize(rank);
-  load_array(p, column_scale_.size(), column_scale_.data());
-  p += scale_bytes;
-  for (size_t k = 0; k < column_scale_.size(); ++k)
-    if (!std::isfinite(column_scale_[k]))
-      return fail("column_scale[" + std::to_string(k) + "]: " + float_text(column_scale_[k]) + ", expected finite");
-  basis16_.resize(size_t(uint64_t(int16_columns) * floats));
-  load_array(p, basis16_.size(), basis16_.data());
-  p += basis16_bytes;
-  basis8_.resize(size_t(basis8_bytes));
-  load_array(p, basis8_.size(), basis8_.data());
-  p += basis8_bytes;
-  coefficients_.resize(size_t(uint64_t(frames) * rank));
-  load_array(p, coefficients_.size(), coefficients_.data());
-  p += coefficient_bytes;
-  for (size_t i = 0; i < coefficients_.size(); ++i)
-    if (!std::isfinite(coefficients_[i]))
-      return fail("coefficients[" + std::to_string(i / rank) + "][" + std::to_string(i % rank) +
-                  "]: " + float_text(coefficients_[i]) + ", expected finite");
-  offsets_.resize(size_t(frames) + 1);
-  load_array(p, offsets_.size(), offsets_.data());
-  p += offset_bytes;
-  if (offsets_[0] != 0) return fail("residual_offsets[0]: " + std::to_string(offsets_[0]) + ", expected 0");
-  for (size_t f = 1; f < offsets_.size(); ++f)
-    if (offsets_[f] < offsets_[f - 1])
-      return fail("residual_offsets[" + std::to_string(f) + "]: " + std::to_string(offsets_[f]) + " < residual_offsets[" +
-                  std::to_string(f - 1) + "] " + std::to_string(offsets_[f - 1]) + ", expected non-decreasing");
-  if (offsets_[frames] != residual_bytes)
-    return fail("residual_offsets[" + std::to_string(frames) + "]: " + std::to_string(offsets_[frames]) +
-                ", expected residual_bytes " + std::to_string(residual_bytes));
-  residual_.resize(residual_bytes);
-  load_array(p, residual_.size(), residual_.data());
-
-  // The largest |mean| and, per frame, a bound on |delta| (mean + basis part + residual) in double: a frame
-  // that could leave float32's range is rejected, so decode_frame's outputs are always finite.
-  double max_abs_mean = 0;
-  for (float m : mean_) max_abs_mean = std::max(max_abs_mean, double(std::fabs(m)));
-  entries_.resize(frames);
-  const uint8_t* residual = residual_.empty() ? &kNoResidual : residual_.data();
-  for (uint32_t f = 0; f < frames; ++f) {
-    const uint8_t* begin = residual + offsets_[f];
-    const uint8_t* end = residual + offsets_[f + 1];
-    ResidualReader reader(begin, end, vertices);
-    int64_t max_abs_q = 0;
-    uint32_t vertex = 0;
-    int32_t q[3];
-    if (reader.start())
-      while (!reader.done() && reader.next(vertex, q))
-        for (int32_t v : q) max_abs_q = std::max<int64_t>(max_abs_q, v < 0 ? -int64_t(v) : int64_t(v));
-    if (!reader.finish()) return fail(describe(reader.walk(), f, vertices, uint64_t(end - begin)));
-    entries_[f] = reader.walk().entries;
-    double bound = max_abs_mean + double(max_abs_q) * double(grid_step);
-    const float* c = coefficients_.data() + size_t(f) * rank;
-    for (uint32_t k = 0; k < rank; ++k)
-      bound += std::fabs(double(c[k]) * double(column_scale_[k])) * (k < int16_columns ? 32768.0 : 128.0);
-    if (!(bound <= kMaxDeltaBoundM))
-      return fail("frame " + std::to_string(f) + ": its deltas could reach " + number_text(bound) +
-                  " m (mean, coefficients x column_scale x basis, residual), expected at most 1e30");
-  }
-  frame_count_ = frames;
-  vertex_count_ = vertices;
-  rank_ = rank;
-  int16_columns_ = int16_columns;
-  grid_step_ = grid_step;
+  take_section(p, s.floats, mean_);
+  if (!(problem = check_finite(mean_, "mean")).empty()) return fail(problem);
+  take_section(p, h.rank, column_scale_);
+  if (!(problem = check_finite(column_scale_, "column_scale")).empty()) return fail(problem);
+  take_section(p, uint64_t(h.int16_columns) * s.floats, basis16_);
+  take_section(p, s.basis8, basis8_);
+  take_section(p, uint64_t(h.frames) * h.rank, coefficients_);
+  if (!(problem = check_coefficients(coefficients_, h.rank)).empty()) return fail(problem);
+  take_section(p, uint64_t(h.frames) + 1, offsets_);
+  if (!(problem = check_offsets(offsets_, h.frames, h.residual_bytes)).empty()) return fail(problem);
+  take_section(p, h.residual_bytes, residual_);
+  problem = check_frames(h, mean_, column_scale_, coefficients_, offsets_, residual_, entries_);
+  if (!problem.empty()) return fail(problem);
+  frame_count_ = h.frames;
+  vertex_count_ = h.vertices;
+  rank_ = h.rank;
+  int16_columns_ = h.int16_columns;
+  grid_step_ = h.grid_step;
   return true;
 }
 
