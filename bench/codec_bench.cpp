@@ -34,12 +34,14 @@
 
 #include "oris/corrective_stream.h"
 #include "oris/gltf/clip.h"
-#include "oris/importer/corrective_encoder.h"
-#include "oris/importer/procedural_face.h"
-#include "oris/importer/solve_shot.h"
-#include "oris/importer/weight_columns.h"
+#include "oris/importer/codec/corrective_encoder.h"
+#include "oris/importer/rig/procedural_face.h"
+#include "oris/importer/solve/shot_solver.h"
+#include "oris/importer/formats/weight_columns.h"
 #include "oris/synth/synth_script.h"
 #include "oris/synth/synthesize.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -152,7 +154,7 @@ const Correctives& correctives(const std::string& clip) {
 }
 
 struct Encoded {
-  oris::EncodedCorrectives result;
+  oris::importer::EncodedCorrectives result;
   oris::CorrectiveStream stream;
 };
 
@@ -162,7 +164,7 @@ const Encoded& encoded(const std::string& clip) {
   if (auto it = cache.find(clip); it != cache.end()) return *it->second;
   const Correctives& c = correctives(clip);
   auto e = std::make_unique<Encoded>();
-  e->result = oris::encode_correctives(c.vertices, c.frames, c.deltas);
+  e->result = oris::importer::encode_correctives(c.vertices, c.frames, c.deltas);
   std::string error;
   const std::string& bytes = e->result.stream;
   if (!e->stream.parse(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), &error))
@@ -170,7 +172,7 @@ const Encoded& encoded(const std::string& clip) {
   return *cache.emplace(clip, std::move(e)).first->second;
 }
 
-void report(benchmark::State& state, const Correctives& c, const oris::EncodedCorrectives& e) {
+void report(benchmark::State& state, const Correctives& c, const oris::importer::EncodedCorrectives& e) {
   const double frames = c.frames;
   const double count = double(c.vertices.size());
   const double targets = double(e.portable.deltas.size());
@@ -220,14 +222,14 @@ void BM_Codec_Encode(benchmark::State& state, const std::string& clip) {
     state.SkipWithError(error.what());
     return;
   }
-  oris::CorrectiveEncodeOptions options;
+  oris::importer::CorrectiveEncodeOptions options;
   options.threads = int(state.range(0));
-  oris::EncodedCorrectives e;
+  oris::importer::EncodedCorrectives e;
   double seconds = 0, cpu_seconds = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     const std::clock_t cpu_start = std::clock();
-    e = oris::encode_correctives(c->vertices, c->frames, c->deltas, options);
+    e = oris::importer::encode_correctives(c->vertices, c->frames, c->deltas, options);
     cpu_seconds += double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     benchmark::DoNotOptimize(e.stream.data());

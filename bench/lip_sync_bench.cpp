@@ -13,33 +13,36 @@
 #include <string>
 #include <utility>
 
-#include "oris/importer/creature_sculpt.h"
-#include "oris/importer/deformation_transfer.h"
-#include "oris/importer/lip_sync_deformer.h"
-#include "oris/importer/procedural_face.h"
-#include "oris/importer/rig_description_io.h"
+#include "oris/importer/rig/creature_sculpt.h"
+#include "oris/importer/retarget/deformation_transfer.h"
+#include "oris/importer/retarget/lip_sync_deformer.h"
+#include "oris/importer/rig/procedural_face.h"
+#include "oris/importer/formats/load_rig.h"
+#include "oris/importer/formats/rig_description_io.h"
+
+using namespace oris::importer;
 
 namespace {
 
 struct LipCase {
-  oris::BlendshapeRig actor;
-  oris::RigDescription desc;
-  oris::Vertices creature_neutral, actor_pose, creature_pose;
+  oris::importer::BlendshapeRig actor;
+  oris::importer::RigDescription desc;
+  oris::importer::Vertices creature_neutral, actor_pose, creature_pose;
 };
 
-std::unique_ptr<LipCase> make_lip_case(oris::BlendshapeRig rig, oris::RigDescription desc) {
+std::unique_ptr<LipCase> make_lip_case(oris::importer::BlendshapeRig rig, oris::importer::RigDescription desc) {
   auto c = std::make_unique<LipCase>();
   c->actor = std::move(rig);
   c->desc = std::move(desc);
-  c->creature_neutral = oris::sculpt_wide_mouth(c->actor.neutral, c->desc, "bench").neutral;
-  const oris::DeformationTransfer transfer(c->actor.neutral, c->creature_neutral, c->actor.triangles,
+  c->creature_neutral = oris::importer::sculpt_wide_mouth(c->actor.neutral, c->desc, "bench").neutral;
+  const oris::importer::DeformationTransfer transfer(c->actor.neutral, c->creature_neutral, c->actor.triangles,
                                            c->desc.fixed_vertices);
   c->actor_pose = c->actor.neutral;
   c->creature_pose = c->creature_neutral;
   for (const auto& [name, weight] : {std::pair{"jawOpen", 0.5}, std::pair{"mouthFunnel", 0.3}}) {
     const int s = c->actor.find_shape(name);
     if (s < 0) continue;
-    const oris::Vertices& delta = c->actor.deltas[static_cast<size_t>(s)];
+    const oris::importer::Vertices& delta = c->actor.deltas[static_cast<size_t>(s)];
     c->actor_pose += weight * delta;
     c->creature_pose += weight * transfer.transfer_delta(delta);
   }
@@ -50,8 +53,8 @@ const LipCase* lip_case(const std::string& rig) {
   static std::unique_ptr<LipCase> procedural, ict;
   if (rig == "procedural") {
     if (!procedural) {
-      oris::BlendshapeRig r = oris::make_procedural_face();
-      oris::RigDescription d = oris::annotate_procedural(r);
+      oris::importer::BlendshapeRig r = oris::importer::make_procedural_face();
+      oris::importer::RigDescription d = oris::importer::annotate_procedural(r);
       procedural = make_lip_case(std::move(r), std::move(d));
     }
     return procedural.get();
@@ -59,7 +62,7 @@ const LipCase* lip_case(const std::string& rig) {
   const char* path = std::getenv("ORIS_ICT_RIG");
   if (!path || !*path) return nullptr;
   if (!ict) {
-    oris::LoadedRig loaded = oris::load_rig(path);
+    oris::importer::LoadedRig loaded = oris::importer::load_rig(path);
     ict = make_lip_case(std::move(loaded.rig), std::move(loaded.description));
   }
   return ict.get();
@@ -72,7 +75,7 @@ void BM_LipSync_Setup(benchmark::State& state, const std::string& rig) {
     return;
   }
   for (auto _ : state) {
-    const oris::LipSyncDeformer deformer(c->actor.neutral, c->creature_neutral, c->actor.triangles, c->desc, {});
+    const oris::importer::LipSyncDeformer deformer(c->actor.neutral, c->creature_neutral, c->actor.triangles, c->desc, {});
     benchmark::DoNotOptimize(&deformer);
   }
 }
@@ -83,9 +86,9 @@ void BM_LipSync_Frame(benchmark::State& state, const std::string& rig) {
     state.SkipWithError("set ORIS_ICT_RIG=<build>/data/ict/ict.rig.json");
     return;
   }
-  const oris::LipSyncDeformer deformer(c->actor.neutral, c->creature_neutral, c->actor.triangles, c->desc, {});
+  const oris::importer::LipSyncDeformer deformer(c->actor.neutral, c->creature_neutral, c->actor.triangles, c->desc, {});
   for (auto _ : state) {
-    oris::Vertices dv = deformer.deform(c->actor_pose, c->creature_pose, 0);
+    oris::importer::Vertices dv = deformer.deform(c->actor_pose, c->creature_pose, 0);
     benchmark::DoNotOptimize(dv.data());
   }
 }

@@ -2,16 +2,18 @@
 //   BM_Rig_Build/procedural: one whole build, ~8k vertices x 60 shapes.
 #include <benchmark/benchmark.h>
 
-#include "oris/importer/procedural_face.h"
+#include "oris/importer/rig/procedural_face.h"
+
+using namespace oris::importer;
 
 namespace {
 
 void BM_Rig_Build(benchmark::State& state) {
   for (auto _ : state) {
-    oris::BlendshapeRig rig = oris::make_procedural_face();
+    oris::importer::BlendshapeRig rig = oris::importer::make_procedural_face();
     benchmark::DoNotOptimize(rig.deltas.data());
   }
-  state.counters["vertices"] = static_cast<double>(oris::make_procedural_face().vertex_count());
+  state.counters["vertices"] = static_cast<double>(oris::importer::make_procedural_face().vertex_count());
 }
 BENCHMARK(BM_Rig_Build)->Name("BM_Rig_Build/procedural")->Unit(benchmark::kMillisecond);
 

@@ -8,12 +8,14 @@
 
 #include "oris/render/offscreen_context.h"
 
+using namespace oris::importer;
+
 namespace {
 
 using namespace oris::render;
 
 // A UV sphere of (rings - 1) x segments + 2 vertices (64 x 128: 8,066 vertices, 16,128 triangles).
-void make_sphere(double radius, double distance, int rings, int segments, MeshVertices& v, MeshTriangles& f) {
+void make_sphere(double radius, double distance, int rings, int segments, Vertices& v, Triangles& f) {
   const double pi = 3.14159265358979323846;
   v.resize((rings - 1) * segments + 2, 3);
   v.row(0) << 0.0, radius, distance;
@@ -37,7 +39,7 @@ void make_sphere(double radius, double distance, int rings, int segments, MeshVe
     }
     add(south, 1 + (rings - 2) * segments + s, 1 + (rings - 2) * segments + s1);
   }
-  f = Eigen::Map<const MeshTriangles>(tris.data(), static_cast<Eigen::Index>(tris.size() / 3), 3);
+  f = Eigen::Map<const Triangles>(tris.data(), static_cast<Eigen::Index>(tris.size() / 3), 3);
 }
 
 // A helmet camera 15 units from the mesh centre: the sphere fills most of the 1080 rows.
@@ -48,8 +50,8 @@ PinholeCamera helmet_camera() {
 }
 
 void BM_Render_LabelDepth(benchmark::State& state, int rings) {
-  MeshVertices v;
-  MeshTriangles f;
+  Vertices v;
+  Triangles f;
   make_sphere(5.0, 15.0, rings, 2 * rings, v, f);
   TriangleLabels labels(f.rows());
   for (Eigen::Index i = 0; i < f.rows(); ++i) labels[i] = static_cast<std::uint8_t>(1 + i % 8);
@@ -67,8 +69,8 @@ void BM_Render_LabelDepth(benchmark::State& state, int rings) {
 BENCHMARK_CAPTURE(BM_Render_LabelDepth, procedural, 64)->Unit(benchmark::kMillisecond);
 
 void BM_Render_Shaded(benchmark::State& state, int rings) {
-  MeshVertices v;
-  MeshTriangles f;
+  Vertices v;
+  Triangles f;
   make_sphere(5.0, 15.0, rings, 2 * rings, v, f);
   const PinholeCamera camera = helmet_camera();
   OffscreenContext gl(camera.width, camera.height);

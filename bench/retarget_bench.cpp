@@ -20,25 +20,28 @@
 #include <memory>
 
 #include "oris/gltf/clip.h"
-#include "oris/importer/clip_retarget.h"
-#include "oris/importer/creature_sculpt.h"
-#include "oris/importer/deformation_transfer.h"
-#include "oris/importer/procedural_face.h"
-#include "oris/importer/rig_description_io.h"
+#include "oris/importer/retarget/clip_retarget.h"
+#include "oris/importer/rig/creature_sculpt.h"
+#include "oris/importer/retarget/deformation_transfer.h"
+#include "oris/importer/rig/procedural_face.h"
+#include "oris/importer/formats/load_rig.h"
+#include "oris/importer/formats/rig_description_io.h"
+
+using namespace oris::importer;
 
 namespace {
 
 struct Case {
-  oris::BlendshapeRig actor;
-  oris::RigDescription desc;
-  oris::Vertices creature;
+  oris::importer::BlendshapeRig actor;
+  oris::importer::RigDescription desc;
+  oris::importer::Vertices creature;
 };
 
-std::unique_ptr<Case> make_case(oris::BlendshapeRig rig, oris::RigDescription desc) {
+std::unique_ptr<Case> make_case(oris::importer::BlendshapeRig rig, oris::importer::RigDescription desc) {
   auto c = std::make_unique<Case>();
   c->actor = std::move(rig);
   c->desc = std::move(desc);
-  c->creature = oris::sculpt_wide_mouth(c->actor.neutral, c->desc, "bench").neutral;
+  c->creature = oris::importer::sculpt_wide_mouth(c->actor.neutral, c->desc, "bench").neutral;
   return c;
 }
 
@@ -47,10 +50,10 @@ void run_case(benchmark::State& state, const Case& c) {
   double factor_s = 0.0, shapes_s = 0.0;
   for (auto _ : state) {
     const auto start = clock::now();
-    const oris::DeformationTransfer transfer(c.actor.neutral, c.creature, c.actor.triangles, c.desc.fixed_vertices);
+    const oris::importer::DeformationTransfer transfer(c.actor.neutral, c.creature, c.actor.triangles, c.desc.fixed_vertices);
     const auto factored = clock::now();
-    for (const oris::Vertices& delta : c.actor.deltas) {
-      oris::Vertices shape = transfer.transfer_delta(delta);
+    for (const oris::importer::Vertices& delta : c.actor.deltas) {
+      oris::importer::Vertices shape = transfer.transfer_delta(delta);
       benchmark::DoNotOptimize(shape.data());
     }
     const auto done = clock::now();
@@ -65,8 +68,8 @@ void run_case(benchmark::State& state, const Case& c) {
 
 void BM_Retarget_Rig_procedural(benchmark::State& state) {
   static const std::unique_ptr<Case> c = [] {
-    oris::BlendshapeRig rig = oris::make_procedural_face();
-    oris::RigDescription desc = oris::annotate_procedural(rig);
+    oris::importer::BlendshapeRig rig = oris::importer::make_procedural_face();
+    oris::importer::RigDescription desc = oris::importer::annotate_procedural(rig);
     return make_case(std::move(rig), std::move(desc));
   }();
   run_case(state, *c);
@@ -77,7 +80,7 @@ void BM_Retarget_Rig_ict(benchmark::State& state) {
   static const std::unique_ptr<Case> c = []() -> std::unique_ptr<Case> {
     const char* path = std::getenv("ORIS_ICT_RIG");
     if (!path || !*path) return nullptr;
-    oris::LoadedRig loaded = oris::load_rig(path);
+    oris::importer::LoadedRig loaded = oris::importer::load_rig(path);
     return make_case(std::move(loaded.rig), std::move(loaded.description));
   }();
   if (!c) {
@@ -90,16 +93,16 @@ BENCHMARK(BM_Retarget_Rig_ict)->Name("BM_Retarget_Rig/ict")->Unit(benchmark::kMi
 
 struct ClipCase {
   oris::gltf::Clip clip;           // the actor's
-  oris::BlendshapeRig creature;    // the wide-mouth neutral, no shapes (all transferred)
-  oris::RigDescription desc;
+  oris::importer::BlendshapeRig creature;    // the wide-mouth neutral, no shapes (all transferred)
+  oris::importer::RigDescription desc;
 };
 
-std::unique_ptr<ClipCase> make_clip_case(oris::gltf::Clip clip, const oris::RigDescription& desc) {
+std::unique_ptr<ClipCase> make_clip_case(oris::gltf::Clip clip, const oris::importer::RigDescription& desc) {
   auto c = std::make_unique<ClipCase>();
   c->desc = desc;
-  oris::Vertices actor(static_cast<Eigen::Index>(clip.mesh.vertex_count()), 3);
+  oris::importer::Vertices actor(static_cast<Eigen::Index>(clip.mesh.vertex_count()), 3);
   for (size_t i = 0; i < clip.mesh.positions.size(); ++i) actor.data()[i] = clip.mesh.positions[i] / desc.unit_m;
-  c->creature.neutral = oris::sculpt_wide_mouth(actor, desc, "bench").neutral;
+  c->creature.neutral = oris::importer::sculpt_wide_mouth(actor, desc, "bench").neutral;
   c->creature.unit_m = desc.unit_m;
   c->creature.triangles.resize(static_cast<Eigen::Index>(clip.mesh.triangle_count()), 3);
   for (size_t i = 0; i < clip.mesh.indices.size(); ++i) c->creature.triangles.data()[i] = int(clip.mesh.indices[i]);
@@ -108,12 +111,12 @@ std::unique_ptr<ClipCase> make_clip_case(oris::gltf::Clip clip, const oris::RigD
 }
 
 void run_clip_case(benchmark::State& state, const ClipCase& c) {
-  oris::ClipRetargetOptions options;
+  oris::importer::ClipRetargetOptions options;
   options.threads = 2;
   options.actor_description = &c.desc;
   double correctives_s = 0.0, factor_s = 0.0, shapes_s = 0.0;
   for (auto _ : state) {
-    const oris::ClipRetargetResult r = oris::retarget_clip(c.clip, c.creature, "actor.glb", "creature.glb", options);
+    const oris::importer::ClipRetargetResult r = oris::importer::retarget_clip(c.clip, c.creature, "actor.glb", "creature.glb", options);
     benchmark::DoNotOptimize(r.creature.mesh.positions.data());
     correctives_s += r.correctives_s;
     factor_s += r.factor_s;
@@ -127,7 +130,7 @@ void run_clip_case(benchmark::State& state, const ClipCase& c) {
 }
 
 // The procedural face as a 120-frame clip: weights sin-driven in [0, 1], correctives a smooth field.
-oris::gltf::Clip procedural_clip(const oris::BlendshapeRig& rig, double unit_m) {
+oris::gltf::Clip procedural_clip(const oris::importer::BlendshapeRig& rig, double unit_m) {
   constexpr int kFrames = 120;
   oris::gltf::Clip clip;
   clip.mesh.name = "actor";
@@ -136,7 +139,7 @@ oris::gltf::Clip procedural_clip(const oris::BlendshapeRig& rig, double unit_m) 
   for (Eigen::Index i = 0; i < rig.triangles.size(); ++i)
     clip.mesh.indices.push_back(uint32_t(rig.triangles.data()[i]));
   clip.mesh.target_names = rig.shape_names;
-  for (const oris::Vertices& d : rig.deltas) {
+  for (const oris::importer::Vertices& d : rig.deltas) {
     std::vector<float> delta;
     for (Eigen::Index i = 0; i < d.size(); ++i) delta.push_back(float(d.data()[i] * unit_m));
     clip.mesh.target_deltas.push_back(std::move(delta));
@@ -156,8 +159,8 @@ oris::gltf::Clip procedural_clip(const oris::BlendshapeRig& rig, double unit_m) 
 
 void BM_Retarget_Clip_procedural(benchmark::State& state) {
   static const std::unique_ptr<ClipCase> c = [] {
-    const oris::BlendshapeRig rig = oris::make_procedural_face();
-    const oris::RigDescription desc = oris::annotate_procedural(rig);
+    const oris::importer::BlendshapeRig rig = oris::importer::make_procedural_face();
+    const oris::importer::RigDescription desc = oris::importer::annotate_procedural(rig);
     return make_clip_case(procedural_clip(rig, rig.unit_m), desc);
   }();
   run_clip_case(state, *c);
@@ -169,7 +172,7 @@ void BM_Retarget_Clip_ict(benchmark::State& state) {
     const char* clip = std::getenv("ORIS_RETARGET_CLIP");
     const char* rig = std::getenv("ORIS_ICT_RIG");
     if (!clip || !*clip || !rig || !*rig) return nullptr;
-    return make_clip_case(oris::gltf::read_clip(clip, "actor"), oris::read_rig_description(rig));
+    return make_clip_case(oris::gltf::read_clip(clip, "actor"), oris::importer::read_rig_description(rig));
   }();
   if (!c) {
     state.SkipWithError("set ORIS_RETARGET_CLIP to a solved ICT clip .glb and ORIS_ICT_RIG to its ict.rig.json");

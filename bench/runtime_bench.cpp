@@ -2,7 +2,7 @@
 // normals, one thread, through oris::runtime::Player into caller buffers.
 //   BM_Runtime_EvaluateFrame/procedural: the procedural face (importer), synthetic weights (every
 //     target non-zero in every frame: the worst case), 3 override layers, a synthetic exact corrective
-//     stream (build_corrective_stream, rank 48, all int8 columns: what importer/src/corrective_encoder.cpp
+//     stream (build_corrective_stream, rank 48, all int8 columns: what importer/codec/src/corrective_encoder.cpp
 //     picks on the real ICT clips is rank 32 (ict-facecap) to 48 (ict-facecap-long) with no int16
 //     column, so rank 48 is the real worst case; ~2% of the corrective vertices with a residual entry
 //     per frame; ORIS_BENCH_INT16_COLUMNS=16 gives the older 16 int16 + 32 int8 stream) on the rig's
@@ -37,9 +37,9 @@
 #include <time.h>  // clock_gettime (POSIX)
 
 #include "oris/gltf/gltf_mesh.h"
-#include "oris/importer/procedural_face.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/rig_gltf_mesh.h"
+#include "oris/importer/rig/procedural_face.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/formats/rig_gltf_io.h"
 #include "oris/runtime/apply_overrides_job.h"
 #include "oris/runtime/player.h"
 #include "oris/runtime/sample_weights_job.h"
@@ -47,6 +47,8 @@
 // runtime/src (oris_runtime_internal): the synthetic stream's writer, the layout's sizes for the counters
 #include "corrective_stream_writer.h"
 #include "node_layout.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -206,9 +208,9 @@ std::vector<uint32_t> to_u32(const std::vector<int>& v) { return std::vector<uin
 
 const Case& procedural_case() {
   static const Case c = [] {
-    const oris::BlendshapeRig rig = oris::make_procedural_face();
-    const oris::RigDescription desc = oris::annotate_procedural(rig);
-    const oris::gltf::GltfMesh mesh = oris::rig_gltf_mesh(rig, rig.unit_m, "actor", "procedural");
+    const oris::importer::BlendshapeRig rig = oris::importer::make_procedural_face();
+    const oris::importer::RigDescription desc = oris::importer::annotate_procedural(rig);
+    const oris::gltf::GltfMesh mesh = oris::importer::rig_gltf_mesh(rig, rig.unit_m, "actor", "procedural");
     std::vector<uint32_t> cv;
     if (desc.corrective_vertices)
       cv = to_u32(*desc.corrective_vertices);
@@ -224,7 +226,7 @@ const Case* ict_case() {
   static const std::unique_ptr<Case> c = []() -> std::unique_ptr<Case> {
     const char* rig_path = std::getenv("ORIS_ICT_RIG");
     if (!rig_path || !std::filesystem::exists(rig_path)) return nullptr;
-    const oris::RigDescription desc = oris::read_rig_description(rig_path);
+    const oris::importer::RigDescription desc = oris::importer::read_rig_description(rig_path);
     const std::filesystem::path glb = std::filesystem::path(rig_path).parent_path() / desc.mesh;
     oris::gltf::GltfMesh mesh = oris::gltf::read_gltf_mesh(glb.string(), desc.mesh_name);
     const float scale = float(mesh.unit_m.value_or(desc.unit_m));

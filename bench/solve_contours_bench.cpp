@@ -5,20 +5,21 @@
 //   (make_contour_setup: topology, candidate parameters) is outside the timed loop.
 #include <benchmark/benchmark.h>
 
-#include "oris/importer/procedural_face.h"
-#include "oris/importer/solve_contour_correspondence.h"
-#include "oris/importer/solve_eyelid_cornea.h"
+#include "oris/importer/rig/procedural_face.h"
+#include "oris/importer/solve/contour_correspondence.h"
+#include "oris/importer/solve/eyelid_cornea.h"
 #include "oris/synth/helmet_cameras.h"
 #include "oris/synth/synthesize.h"
 
 namespace {
 
 using namespace oris;
+using namespace oris::importer;
 
 void BM_Solve_Contours(benchmark::State& state) {
   const BlendshapeRig rig = make_procedural_face();
   const RigDescription desc = annotate_procedural(rig);
-  const std::vector<Camera> cameras = default_helmet_cameras(rig, desc);
+  const std::vector<Camera> cameras = synth::default_helmet_cameras(rig, desc);
   const synth::SynthScene scene = synth::make_synth_scene(rig, desc, cameras, "procedural");
   Eigen::VectorXd w = Eigen::VectorXd::Zero(rig.shape_count());
   w[rig.find_shape("jawOpen")] = 0.3;

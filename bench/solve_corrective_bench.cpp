@@ -1,4 +1,4 @@
-// Step 2, the out-of-subspace corrective (solve_corrective.h), one frame on the procedural face:
+// Step 2, the out-of-subspace corrective (corrective_solver.h), one frame on the procedural face:
 // 100 markers x 2 cameras (eq. 1) + 60 bundles (eq. 2) + lip curve points (eq. 1) and lid points (eq. 2).
 //   BM_Solve_Corrective_Setup/procedural:  per shot: Laplacian, LDLT of N, N^-1 on the constrained vertices.
 //   BM_Solve_Corrective/procedural:        per frame, the fast (Woodbury) path.
@@ -15,20 +15,23 @@
 #include <set>
 #include <utility>
 
-#include "oris/importer/procedural_face.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/solve_corrective.h"
-#include "oris/importer/triangulate.h"
+#include "oris/importer/rig/procedural_face.h"
+#include "oris/importer/formats/load_rig.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/solve/corrective_solver.h"
+#include "oris/importer/core/triangulate.h"
 #include "oris/synth/helmet_cameras.h"
+
+using namespace oris::importer;
 
 namespace {
 
-using oris::PointConstraint;
-using oris::Vertices;
+using oris::importer::PointConstraint;
+using oris::importer::Vertices;
 
 struct Frame {
-  oris::BlendshapeRig rig;
-  oris::RigDescription desc;
+  oris::importer::BlendshapeRig rig;
+  oris::importer::RigDescription desc;
   std::vector<int> hint;
   std::vector<int> mouth, mouth_border;
   Vertices blend;
@@ -37,7 +40,7 @@ struct Frame {
 };
 
 // The frame's constraints on `rig` seen by the default helmet cameras.
-Frame* make_frame(oris::BlendshapeRig rig, oris::RigDescription desc) {
+Frame* make_frame(oris::importer::BlendshapeRig rig, oris::importer::RigDescription desc) {
   auto* s = new Frame;
   s->rig = std::move(rig);
   s->desc = std::move(desc);
@@ -45,7 +48,7 @@ Frame* make_frame(oris::BlendshapeRig rig, oris::RigDescription desc) {
     s->desc.corrective_vertices.emplace(static_cast<size_t>(s->rig.vertex_count()));
     for (int v = 0; v < s->rig.vertex_count(); ++v) (*s->desc.corrective_vertices)[static_cast<size_t>(v)] = v;
   }
-  const std::vector<oris::Camera> cameras = oris::default_helmet_cameras(s->rig, s->desc);
+  const std::vector<oris::importer::Camera> cameras = oris::synth::default_helmet_cameras(s->rig, s->desc);
   for (const auto& m : s->desc.markers) s->hint.insert(s->hint.end(), m.vertices.begin(), m.vertices.end());
   for (const auto& [name, contour] : s->desc.contours)
     for (const auto& c : contour.candidates) s->hint.insert(s->hint.end(), c.vertices.begin(), c.vertices.end());
@@ -65,16 +68,16 @@ Frame* make_frame(oris::BlendshapeRig rig, oris::RigDescription desc) {
   Eigen::VectorXd weights(s->rig.shape_count());
   for (Eigen::Index i = 0; i < weights.size(); ++i) weights[i] = u(rng) * (i % 4 == 0);
   s->blend = s->rig.evaluate(weights);
-  const oris::CorrectiveWeights w;
+  const oris::importer::CorrectiveWeights w;
   for (size_t i = 0; i < std::min<size_t>(100, s->desc.markers.size()); ++i) {
-    const oris::MarkerPoint& m = s->desc.markers[i];
+    const oris::importer::MarkerPoint& m = s->desc.markers[i];
     Eigen::Vector3d x = Eigen::Vector3d::Zero();
     for (int k = 0; k < 3; ++k) x += m.weights[static_cast<size_t>(k)] * s->blend.row(m.vertices[static_cast<size_t>(k)]).transpose();
-    for (const oris::Camera& cam : cameras)
-      s->constraints.push_back(oris::pixel_constraint(m.vertices, m.weights, oris::project(cam.projection, x) + Eigen::Vector2d(px(rng), px(rng)),
+    for (const oris::importer::Camera& cam : cameras)
+      s->constraints.push_back(oris::importer::pixel_constraint(m.vertices, m.weights, oris::importer::project(cam.projection, x) + Eigen::Vector2d(px(rng), px(rng)),
                                                       cam.projection, w.markers));
     if (i < 60)
-      s->constraints.push_back(oris::point_constraint(m.vertices, m.weights, x + Eigen::Vector3d(pt(rng), pt(rng), pt(rng)), w.bundles));
+      s->constraints.push_back(oris::importer::point_constraint(m.vertices, m.weights, x + Eigen::Vector3d(pt(rng), pt(rng), pt(rng)), w.bundles));
   }
   for (const auto& [name, contour] : s->desc.contours) {
     const std::vector<int>& chain = contour.candidates.front().vertices;
@@ -82,10 +85,10 @@ Frame* make_frame(oris::BlendshapeRig rig, oris::RigDescription desc) {
       const Eigen::Vector3d x = s->blend.row(chain[i]).transpose();
       ++s->curve_points;
       if (!contour.eye.empty()) {
-        s->constraints.push_back(oris::point_constraint({chain[i], 0, 0}, {1.0, 0, 0}, x + Eigen::Vector3d(pt(rng), pt(rng), pt(rng)), w.lids));
+        s->constraints.push_back(oris::importer::point_constraint({chain[i], 0, 0}, {1.0, 0, 0}, x + Eigen::Vector3d(pt(rng), pt(rng), pt(rng)), w.lids));
       } else {
-        const oris::Camera& cam = cameras[i % cameras.size()];
-        s->constraints.push_back(oris::pixel_constraint({chain[i], 0, 0}, {1.0, 0, 0}, oris::project(cam.projection, x) + Eigen::Vector2d(px(rng), px(rng)),
+        const oris::importer::Camera& cam = cameras[i % cameras.size()];
+        s->constraints.push_back(oris::importer::pixel_constraint({chain[i], 0, 0}, {1.0, 0, 0}, oris::importer::project(cam.projection, x) + Eigen::Vector2d(px(rng), px(rng)),
                                                         cam.projection, w.curves));
       }
     }
@@ -95,8 +98,8 @@ Frame* make_frame(oris::BlendshapeRig rig, oris::RigDescription desc) {
 
 const Frame& frame() {
   static const Frame* f = [] {
-    oris::BlendshapeRig rig = oris::make_procedural_face();
-    oris::RigDescription desc = oris::annotate_procedural(rig);
+    oris::importer::BlendshapeRig rig = oris::importer::make_procedural_face();
+    oris::importer::RigDescription desc = oris::importer::annotate_procedural(rig);
     return make_frame(std::move(rig), std::move(desc));
   }();
   return *f;
@@ -107,18 +110,18 @@ const Frame* ict_frame() {
   static const Frame* f = []() -> const Frame* {
     const char* path = std::getenv("ORIS_ICT_RIG");
     if (!path) return nullptr;
-    oris::LoadedRig loaded = oris::load_rig(path);
+    oris::importer::LoadedRig loaded = oris::importer::load_rig(path);
     return make_frame(std::move(loaded.rig), std::move(loaded.description));
   }();
   return f;
 }
 
-std::unique_ptr<oris::CorrectiveSolver> face_solver(const Frame& f) {
-  return std::make_unique<oris::CorrectiveSolver>(f.rig.neutral, f.rig.triangles, *f.desc.corrective_vertices,
+std::unique_ptr<oris::importer::CorrectiveSolver> face_solver(const Frame& f) {
+  return std::make_unique<oris::importer::CorrectiveSolver>(f.rig.neutral, f.rig.triangles, *f.desc.corrective_vertices,
                                                   f.desc.fixed_vertices, 1.0, f.hint);
 }
 
-void counters(benchmark::State& state, const Frame& f, const oris::CorrectiveSolver& solver) {
+void counters(benchmark::State& state, const Frame& f, const oris::importer::CorrectiveSolver& solver) {
   state.counters["free_vertices"] = solver.free_count();
   state.counters["cached_vertices"] = solver.cached_count();
   state.counters["constraints"] = static_cast<double>(f.constraints.size());
@@ -127,7 +130,7 @@ void counters(benchmark::State& state, const Frame& f, const oris::CorrectiveSol
 
 void BM_Solve_Corrective_Setup(benchmark::State& state) {
   const Frame& f = frame();
-  std::unique_ptr<oris::CorrectiveSolver> solver;
+  std::unique_ptr<oris::importer::CorrectiveSolver> solver;
   for (auto _ : state) solver = face_solver(f);
   counters(state, f, *solver);
 }
@@ -149,8 +152,8 @@ void BM_Solve_Corrective_Direct(benchmark::State& state) {
 }
 BENCHMARK(BM_Solve_Corrective_Direct)->Name("BM_Solve_Corrective_Direct/procedural")->Unit(benchmark::kMillisecond)->Iterations(3);
 
-std::unique_ptr<oris::CorrectiveSolver> mouth_solver(const Frame& f) {
-  return std::make_unique<oris::CorrectiveSolver>(f.rig.neutral, f.rig.triangles, f.mouth, f.mouth_border, 1.0, f.hint);
+std::unique_ptr<oris::importer::CorrectiveSolver> mouth_solver(const Frame& f) {
+  return std::make_unique<oris::importer::CorrectiveSolver>(f.rig.neutral, f.rig.triangles, f.mouth, f.mouth_border, 1.0, f.hint);
 }
 
 void BM_Solve_Corrective_Mouth(benchmark::State& state) {
@@ -175,7 +178,7 @@ void BM_Solve_Corrective_Setup_Ict(benchmark::State& state) {
     state.SkipWithError("set ORIS_ICT_RIG to an ict.rig.json (ctest -R data.ict makes build/<dir>/data/ict/)");
     return;
   }
-  std::unique_ptr<oris::CorrectiveSolver> solver;
+  std::unique_ptr<oris::importer::CorrectiveSolver> solver;
   for (auto _ : state) solver = face_solver(*f);
   counters(state, *f, *solver);
 }

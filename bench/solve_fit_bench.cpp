@@ -10,15 +10,17 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "oris/importer/procedural_face.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/solve_blendshape_fit.h"
-#include "oris/importer/triangulate.h"
+#include "oris/importer/rig/procedural_face.h"
+#include "oris/importer/formats/load_rig.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/solve/blendshape_fit.h"
+#include "oris/importer/core/triangulate.h"
 #include "oris/synth/helmet_cameras.h"
 
 namespace {
 
 using namespace oris;
+using namespace oris::importer;
 
 // Exact pixels of up to 100 markers in both cameras (those in front of them) and 60 bundles on the
 // mesh of `weights`.
@@ -46,7 +48,7 @@ std::vector<PointConstraint> frame_constraints(const BlendshapeRig& rig, const R
 }
 
 void run_fit(benchmark::State& state, const BlendshapeRig& rig, const RigDescription& desc) {
-  const std::vector<Camera> cameras = default_helmet_cameras(rig, desc);
+  const std::vector<Camera> cameras = synth::default_helmet_cameras(rig, desc);
   Eigen::VectorXd a = Eigen::VectorXd::Zero(rig.shape_count()), b = a;
   for (int s = 0; s < rig.shape_count(); ++s) {  // two nearby expressions, some weights at the bounds
     const auto [lo, hi] = desc.bounds_of(rig.shape_names[static_cast<size_t>(s)]);

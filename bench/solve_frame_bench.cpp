@@ -1,4 +1,4 @@
-// The whole per-frame solve of `oris solve` (solve_shot.h) with its defaults on one thread: contour
+// The whole per-frame solve of `oris solve` (shot_solver.h) with its defaults on one thread: contour
 // correspondence, step 1 (eq. 3), the lids cast onto the cornea and step 2 (eq. 4, the Woodbury fast path).
 // Each iteration solves the next frame of a synthesized capture, continuing the shot's state (the capture
 // cycles); ShotSolver's construction is outside the timing and reported once as setup_ms. Counters per
@@ -28,21 +28,23 @@
 #include <string>
 #include <utility>
 
-#include "oris/importer/procedural_face.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/solve_contour_correspondence.h"
-#include "oris/importer/solve_corrective.h"
-#include "oris/importer/solve_eyelid_cornea.h"
-#include "oris/importer/solve_point_constraints.h"
-#include "oris/importer/solve_shot.h"
-#include "oris/importer/weight_columns.h"
-#include "oris/importer/weights_csv_io.h"
+#include "oris/importer/rig/procedural_face.h"
+#include "oris/importer/formats/load_rig.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/solve/contour_correspondence.h"
+#include "oris/importer/solve/corrective_solver.h"
+#include "oris/importer/solve/eyelid_cornea.h"
+#include "oris/importer/solve/point_constraints.h"
+#include "oris/importer/solve/shot_solver.h"
+#include "oris/importer/formats/weight_columns.h"
+#include "oris/importer/formats/weights_csv_io.h"
 #include "oris/synth/synth_script.h"
 #include "oris/synth/synthesize.h"
 
 namespace {
 
 using namespace oris;
+using namespace oris::importer;
 using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point start) {

@@ -6,14 +6,15 @@
 // command itself: scripts/make-bench-cases.sh prints it.
 #include <benchmark/benchmark.h>
 
-#include "oris/importer/procedural_face.h"
+#include "oris/importer/rig/procedural_face.h"
 #include "oris/synth/synth_script.h"
-#include "oris/importer/weight_columns.h"
+#include "oris/importer/formats/weight_columns.h"
 #include "oris/synth/synthesize.h"
 
 namespace {
 
 using namespace oris;
+using namespace oris::importer;
 
 void BM_Synth_Frame(benchmark::State& state) {
   const BlendshapeRig rig = make_procedural_face();

@@ -23,11 +23,13 @@
 #include "commands.h"
 #include "overrides_warning.h"
 #include "oris/gltf/clip.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/overrides_io.h"
-#include "oris/importer/point_cache_io.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/formats/overrides_io.h"
+#include "oris/importer/formats/point_cache_io.h"
 #include "oris/loader/load_clip.h"
 #include "oris/runtime/player.h"
+
+using namespace oris::importer;
 
 namespace oris::cli {
 

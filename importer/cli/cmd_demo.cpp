@@ -11,7 +11,9 @@
 
 #include "arg_parser.h"
 #include "commands.h"
-#include "oris/importer/overrides_io.h"
+#include "oris/importer/formats/overrides_io.h"
+
+using namespace oris::importer;
 
 namespace oris::cli {
 

@@ -8,11 +8,13 @@
 #include "command_files.h"
 #include "commands.h"
 #include "error_plot.h"
-#include "oris/importer/atomic_file.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/point_cache_io.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/vertex_error.h"
+#include "oris/importer/core/atomic_file.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/formats/point_cache_io.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/solve/vertex_error.h"
+
+using namespace oris::importer;
 
 namespace oris::cli {
 

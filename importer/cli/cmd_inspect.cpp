@@ -13,7 +13,9 @@
 #include "clip_file.h"
 #include "commands.h"
 #include "oris/gltf/clip.h"
-#include "oris/importer/input_error.h"
+#include "oris/importer/core/input_error.h"
+
+using namespace oris::importer;
 
 namespace oris::cli {
 

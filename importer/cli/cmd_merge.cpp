@@ -16,14 +16,16 @@
 #include <vector>
 
 #include "arg_parser.h"
-#include "clip_corrective_encoding.h"
+#include "oris/importer/codec/clip_corrective_encoding.h"
 #include "clip_file.h"
 #include "command_files.h"
 #include "corrective_flags.h"
 #include "commands.h"
 #include "oris/gltf/clip.h"
-#include "oris/importer/atomic_file.h"
-#include "oris/importer/input_error.h"
+#include "oris/importer/core/atomic_file.h"
+#include "oris/importer/core/input_error.h"
+
+using namespace oris::importer;
 
 namespace oris::cli {
 

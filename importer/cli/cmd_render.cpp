@@ -24,15 +24,17 @@
 #include "commands.h"
 #include "overrides_warning.h"
 #include "oris/gltf/gltf_mesh.h"
-#include "oris/importer/capture_io.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/overrides_io.h"
+#include "oris/importer/formats/capture_io.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/formats/overrides_io.h"
 #include "oris/loader/load_clip.h"
 #include "oris/render/clip_views.h"
 #include "oris/render/gpu_morph_renderer.h"
 #include "oris/render/offscreen_context.h"
 #include "oris/render/png.h"
 #include "oris/runtime/gpu_morph_frame.h"
+
+using namespace oris::importer;
 
 namespace oris::cli {
 

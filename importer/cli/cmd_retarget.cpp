@@ -16,17 +16,19 @@
 #include <thread>
 
 #include "arg_parser.h"
-#include "clip_corrective_encoding.h"
+#include "oris/importer/codec/clip_corrective_encoding.h"
 #include "clip_file.h"
 #include "command_files.h"
 #include "corrective_flags.h"
 #include "commands.h"
-#include "oris/importer/clip_retarget.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/lip_sync_deformer.h"
-#include "oris/importer/progress.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/rig_io.h"
+#include "oris/importer/retarget/clip_retarget.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/retarget/lip_sync_deformer.h"
+#include "oris/importer/core/progress.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/formats/rig_gltf_io.h"
+
+using namespace oris::importer;
 
 namespace oris::cli {
 

@@ -6,11 +6,13 @@
 #include "arg_parser.h"
 #include "command_files.h"
 #include "commands.h"
-#include "oris/importer/ict_annotation.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/procedural_face.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/rig_io.h"
+#include "oris/importer/rig/ict_annotation.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/rig/procedural_face.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/formats/rig_gltf_io.h"
+
+using namespace oris::importer;
 
 namespace oris::cli {
 

@@ -9,12 +9,14 @@
 #include "arg_parser.h"
 #include "command_files.h"
 #include "commands.h"
-#include "oris/importer/creature_sculpt.h"
-#include "oris/importer/deformation_transfer.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/progress.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/rig_io.h"
+#include "oris/importer/rig/creature_sculpt.h"
+#include "oris/importer/retarget/deformation_transfer.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/core/progress.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/formats/rig_gltf_io.h"
+
+using namespace oris::importer;
 
 namespace oris::cli {
 

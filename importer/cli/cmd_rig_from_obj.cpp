@@ -12,10 +12,13 @@
 #include "arg_parser.h"
 #include "command_files.h"
 #include "commands.h"
-#include "oris/importer/atomic_file.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/progress.h"
-#include "oris/importer/rig_io.h"
+#include "oris/importer/core/atomic_file.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/core/progress.h"
+#include "oris/importer/formats/rig_gltf_io.h"
+#include "oris/importer/formats/rig_obj_io.h"
+
+using namespace oris::importer;
 
 namespace oris::cli {
 

@@ -17,12 +17,15 @@
 #include "arg_parser.h"
 #include "command_files.h"
 #include "commands.h"
-#include "oris/importer/rig_description_io.h"
+#include "oris/importer/formats/load_rig.h"
+#include "oris/importer/formats/rig_description_io.h"
 #include "oris/render/camera.h"
 #include "oris/render/offscreen_context.h"
 #include "oris/render/overlay.h"
 #include "oris/render/png.h"
 #include "oris/render/visibility.h"
+
+using namespace oris::importer;
 
 namespace oris::cli {
 

@@ -2,7 +2,7 @@
 // [--frames A-B] [--no-contours] [--fixed-contours] [--no-correctives] [--exclude-shapes A,B,...]
 // [--report REPORT.json] [--threads N] [--corrective-codec pca_residual|raw] [--corrective-tolerance-mm T]
 // [--portable-tolerance-mm T] [--no-portable] [--corrective-rank N]` and more (--help): the two-step solve
-// of a shot (solve_shot.h), written as the performance clip with its correctives compressed
+// of a shot (shot_solver.h), written as the performance clip with its correctives compressed
 // (clip_corrective_encoding.h), and optionally every frame's uncompressed mesh, the weights and a report.
 #include <chrono>
 #include <optional>
@@ -18,25 +18,28 @@
 
 #include "arg_parser.h"
 #include "interrupt.h"
-#include "clip_corrective_encoding.h"
+#include "oris/importer/codec/clip_corrective_encoding.h"
 #include "clip_file.h"
 #include "command_files.h"
 #include "corrective_flags.h"
 #include "commands.h"
 #include "oris/gltf/clip.h"
 #include "oris/corrective_stream.h"
-#include "oris/importer/atomic_file.h"
-#include "oris/importer/capture_io.h"
-#include "oris/importer/capture_reader.h"
-#include "oris/importer/corrective_frames.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/point_cache_io.h"
-#include "oris/importer/progress.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/rig_gltf_mesh.h"
-#include "oris/importer/solve_shot.h"
-#include "oris/importer/weights_csv_io.h"
+#include "oris/importer/core/atomic_file.h"
+#include "oris/importer/formats/capture_io.h"
+#include "oris/importer/formats/capture_reader.h"
+#include "oris/importer/codec/corrective_frames.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/formats/point_cache_io.h"
+#include "oris/importer/core/progress.h"
+#include "oris/importer/formats/load_rig.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/formats/rig_gltf_io.h"
+#include "oris/importer/solve/shot_solver.h"
+#include "oris/importer/formats/weights_csv_io.h"
 #include "solve_report.h"
+
+using namespace oris::importer;
 
 namespace oris::cli {
 
@@ -296,6 +299,7 @@ void encode_correctives(gltf::Clip& clip, CorrectiveSpillFile& spill, const Clip
   }
   report.set_corrective_options(corrective_options_json(codec));
 }
+
 
 }  // namespace
 

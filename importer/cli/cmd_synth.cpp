@@ -15,15 +15,18 @@
 #include "arg_parser.h"
 #include "command_files.h"
 #include "commands.h"
-#include "oris/importer/capture_io.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/point_cache_io.h"
-#include "oris/importer/progress.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/weight_columns.h"
-#include "oris/importer/weights_csv_io.h"
+#include "oris/importer/formats/capture_io.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/formats/point_cache_io.h"
+#include "oris/importer/core/progress.h"
+#include "oris/importer/formats/load_rig.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/formats/weight_columns.h"
+#include "oris/importer/formats/weights_csv_io.h"
 #include "oris/synth/synth_script.h"
 #include "oris/synth/synthesize.h"
+
+using namespace oris::importer;
 
 namespace oris::cli {
 

@@ -9,8 +9,10 @@
 #include <vector>
 
 #include "arg_parser.h"
-#include "oris/importer/atomic_file.h"
-#include "oris/importer/input_error.h"
+#include "oris/importer/core/atomic_file.h"
+#include "oris/importer/core/input_error.h"
+
+using namespace oris::importer;
 
 namespace oris::cli {
 

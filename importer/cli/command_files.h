@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "oris/importer/commit_group.h"
+#include "oris/importer/core/commit_group.h"
 
 namespace oris::cli {
 
@@ -38,7 +38,7 @@ class CommandFiles {
   std::vector<Entry> inputs_, outputs_, folders_;
   std::vector<std::string> created_folders_;  // deepest last
   bool committed_ = false;
-  CommitGroup group_;
+  importer::CommitGroup group_;
 };
 
 }  // namespace oris::cli

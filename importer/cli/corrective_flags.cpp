@@ -4,6 +4,8 @@
 
 #include "oris/corrective_stream.h"
 
+using namespace oris::importer;
+
 namespace oris::cli {
 
 void add_corrective_flags(ArgParser& args, const CorrectiveFlags& which) {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "arg_parser.h"
-#include "clip_corrective_encoding.h"
+#include "oris/importer/codec/clip_corrective_encoding.h"
 
 namespace oris::cli {
 
@@ -21,7 +21,7 @@ struct CorrectiveFlags {
 void add_corrective_flags(ArgParser& args, const CorrectiveFlags& which);
 
 // `defaults` with the given flags applied, checked; `command` ("oris solve") prefixes the messages.
-ClipCorrectiveOptions parse_corrective_flags(const ArgParser& args, const CorrectiveFlags& which,
-                                             const std::string& command, ClipCorrectiveOptions defaults);
+importer::ClipCorrectiveOptions parse_corrective_flags(const ArgParser& args, const CorrectiveFlags& which,
+                                             const std::string& command, importer::ClipCorrectiveOptions defaults);
 
 }  // namespace oris::cli

@@ -7,6 +7,8 @@
 #include "oris/render/overlay.h"
 #include "oris/render/png.h"
 
+using namespace oris::importer;
+
 namespace oris::cli {
 
 namespace {

@@ -4,11 +4,11 @@
 
 #include <string>
 
-#include "oris/importer/vertex_error.h"
+#include "oris/importer/solve/vertex_error.h"
 
 namespace oris::cli {
 
 // Writes the plot as a PNG, atomically. 1400 x 560 pixels.
-void write_error_plot(const VertexErrorReport& report, const std::string& path);
+void write_error_plot(const importer::VertexErrorReport& report, const std::string& path);
 
 }  // namespace oris::cli

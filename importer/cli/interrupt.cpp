@@ -6,7 +6,9 @@
 #include <csignal>
 #include <cstring>
 
-#include "oris/importer/temp_file_registry.h"
+#include "oris/importer/core/temp_file_registry.h"
+
+using namespace oris::importer;
 
 namespace oris::cli {
 
@@ -29,7 +31,7 @@ extern "C" void on_interrupt(int signal_number) {
     g_signal = signal_number;  // the work stops at its next poll and unwinds
     return;
   }
-  oris::remove_registered_temp_files();
+  oris::importer::remove_registered_temp_files();
   write_stderr("\noris: interrupted by ");
   write_stderr(signal_name(signal_number));
   write_stderr(g_signal != 0 ? " again; stopped at once, temporary files removed, nothing was written\n"

@@ -7,7 +7,9 @@
 #include "arg_parser.h"
 #include "commands.h"
 #include "interrupt.h"
-#include "oris/importer/input_error.h"
+#include "oris/importer/core/input_error.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -76,7 +78,7 @@ int main(int argc, char** argv) {
     } catch (const oris::cli::Interrupted& e) {
       std::fprintf(stderr, "%s\n", e.what());
       return e.exit_code();  // 128 + the signal, what shells report: 130 for SIGINT, 143 for SIGTERM
-    } catch (const oris::InputError& e) {
+    } catch (const oris::importer::InputError& e) {
       std::fprintf(stderr, "error: %s\n", e.what());
       return 1;
     } catch (const std::bad_alloc&) {

@@ -2,7 +2,9 @@
 
 #include <cstdio>
 
-#include "oris/importer/overrides_io.h"
+#include "oris/importer/formats/overrides_io.h"
+
+using namespace oris::importer;
 
 namespace oris::cli {
 

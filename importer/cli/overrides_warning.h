@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "oris/importer/overrides.h"
+#include "oris/importer/formats/overrides.h"
 
 namespace oris::cli {
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+using namespace oris::importer;
+
 namespace oris::cli {
 
 namespace {

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "clip_corrective_encoding.h"
-#include "oris/importer/capture.h"
-#include "oris/importer/solve_shot.h"
+#include "oris/importer/codec/clip_corrective_encoding.h"
+#include "oris/importer/formats/capture.h"
+#include "oris/importer/solve/shot_solver.h"
 
 namespace oris::cli {
 
@@ -19,13 +19,13 @@ class SolveReport {
  public:
   // keep_frames: keep every frame's entry for json() (false: only the totals, so a long shot's summary
   // does not grow with it; json()'s "frames" is then empty).
-  SolveReport(const Capture& capture, const ShotSolver& solver, std::string rig_path, std::string capture_path,
+  SolveReport(const importer::Capture& capture, const importer::ShotSolver& solver, std::string rig_path, std::string capture_path,
               bool keep_frames = true);
 
-  void add(const FrameSolve& frame);  // in frame order
+  void add(const importer::FrameSolve& frame);  // in frame order
   // After the solve: how the clip stores the correctives (the report's "correctives"; null when none)
   // and the codec options (in the provenance's options as "corrective_codec").
-  void set_correctives(const ClipCorrectiveSummary& summary) { correctives_ = summary; }
+  void set_correctives(const importer::ClipCorrectiveSummary& summary) { correctives_ = summary; }
   void set_corrective_options(nlohmann::ordered_json options) { corrective_options_ = std::move(options); }
 
   // The rig, capture and options the solve used (also stored in the clip).
@@ -39,25 +39,25 @@ class SolveReport {
   struct Accumulator {
     long count = 0;
     double sum_squares = 0.0, max = 0.0;
-    void add(const ResidualSummary& s);
+    void add(const importer::ResidualSummary& s);
     nlohmann::ordered_json json() const;
     double rms() const;
   };
   struct KindTotals {
     Accumulator markers_px, lip_curves_px, lid_curves_px, lids_3d_mm, bundles_mm, holdout_px;
-    void add(const FrameResiduals& r);
+    void add(const importer::FrameResiduals& r);
     nlohmann::ordered_json json() const;
   };
-  const Capture& capture_;
-  const ShotSolver& solver_;
+  const importer::Capture& capture_;
+  const importer::ShotSolver& solver_;
   std::string rig_path_, capture_path_;
   bool keep_frames_ = true;
   nlohmann::ordered_json frames_ = nlohmann::ordered_json::array();
   std::vector<int> carried_;
   KindTotals fit_totals_, final_totals_;
-  StageTimes time_totals_;
+  importer::StageTimes time_totals_;
   int frame_count_ = 0;
-  std::optional<ClipCorrectiveSummary> correctives_;
+  std::optional<importer::ClipCorrectiveSummary> correctives_;
   nlohmann::ordered_json corrective_options_;  // null until set
 };
 

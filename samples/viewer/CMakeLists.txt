@@ -36,7 +36,7 @@ target_include_directories(oris_imgui_opengl3 PUBLIC /usr/include/imgui PRIVATE 
 
 add_library(oris_viewer_core STATIC viewer_state.cpp viewer_script.cpp viewer_scene.cpp viewer_ui.cpp viewer_app.cpp)
 target_include_directories(oris_viewer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(oris_viewer_core PUBLIC oris_imgui_opengl3 PkgConfig::ORIS_IMGUI oris_render_gl oris_importer
+target_link_libraries(oris_viewer_core PUBLIC oris_imgui_opengl3 PkgConfig::ORIS_IMGUI oris_render_gl oris_importer_formats oris_importer_retarget
                       oris_runtime_gltf oris_gltf oris_cli_args oris_cli_files)
 if(TARGET oris_viewer_qa)
   target_link_libraries(oris_viewer_core PUBLIC oris_viewer_qa)

@@ -9,6 +9,8 @@
 #include "capture_qa_view.h"
 #include "oris/render/camera.h"
 
+using namespace oris::importer;
+
 namespace oris::viewer {
 
 namespace {

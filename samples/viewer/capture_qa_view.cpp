@@ -16,6 +16,8 @@
 #include "oris/render/camera.h"
 #include "oris/render/gl_program.h"
 
+using namespace oris::importer;
+
 namespace oris::viewer {
 
 namespace {

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "oris/importer/capture.h"
-#include "oris/importer/rig_description.h"
+#include "oris/importer/formats/capture.h"
+#include "oris/importer/formats/rig_description.h"
 
 namespace oris::viewer {
 
@@ -42,7 +42,7 @@ struct QaCurve {
 struct CaptureQaFrame {
   int frame = 0;           // capture frame number
   bool in_capture = false; // the capture has tracking data for this frame (else no tracked markers or curves)
-  Camera camera;           // the capture camera (name, width x height pixels, 3x4 projection)
+  importer::Camera camera;           // the capture camera (name, width x height pixels, 3x4 projection)
   // Every marker of the rig description in description order (tracked or not), then any tracked
   // marker the description does not know (tracked only, never compared).
   std::vector<QaMarker> markers;
@@ -53,7 +53,7 @@ struct CaptureQaFrame {
 // rig units). Throws std::invalid_argument naming the camera when the capture has none of that name,
 // or naming the marker when a marker's triangle indexes outside the #V vertices. A frame number the
 // capture has no tracking for gives in_capture = false and solved markers only.
-CaptureQaFrame make_capture_qa_frame(const Capture& capture, const RigDescription& desc, int frame,
+CaptureQaFrame make_capture_qa_frame(const importer::Capture& capture, const importer::RigDescription& desc, int frame,
                                      const std::string& camera_name, const float* positions, int vertex_count);
 
 // Reprojection error of the frame's compared markers (tracked and solved in front), pixels.
@@ -102,14 +102,14 @@ struct CaptureQaStyle {
 struct QaViewport {
   int x = 0, y = 0, width = 0, height = 0;
 };
-QaViewport fit_camera_image(const Camera& camera, const QaViewport& viewport);
+QaViewport fit_camera_image(const importer::Camera& camera, const QaViewport& viewport);
 
 // Draws with OpenGL 3.3 core calls on the context current when constructed (and at every draw).
 // Owns its shaders, buffers and vertex arrays; delete it while that context is still current.
 //
-//   oris::LoadedRig rig = oris::load_rig(rig_path);
-//   oris::Capture capture = oris::read_capture(capture_path);
-//   oris::validate_capture_against_rig(capture, rig.description, capture_path);
+//   oris::importer::LoadedRig rig = oris::importer::load_rig(rig_path);
+//   oris::importer::Capture capture = oris::importer::read_capture(capture_path);
+//   oris::importer::validate_capture_against_rig(capture, rig.description, capture_path);
 //   oris::viewer::CaptureQaView qa;  // GL context current
 //   ...per drawn frame, `solved` the frame's #V x 3 positions in rig units (a PC2 sample / unit_m):
 //   auto f = oris::viewer::make_capture_qa_frame(capture, rig.description, frame, camera, solved, nv);

@@ -8,7 +8,7 @@ if(NOT TARGET oris_viewer_qa)
     add_library(oris_viewer_qa STATIC ${CMAKE_CURRENT_LIST_DIR}/capture_qa_frame.cpp
                                       ${CMAKE_CURRENT_LIST_DIR}/capture_qa_view.cpp)
     target_include_directories(oris_viewer_qa PUBLIC ${CMAKE_CURRENT_LIST_DIR} PRIVATE ${ORIS_GL_INCLUDE_DIR})
-    target_link_libraries(oris_viewer_qa PUBLIC oris_importer oris_render_camera oris_render_gl Eigen3::Eigen)
+    target_link_libraries(oris_viewer_qa PUBLIC oris_importer_formats oris_render_camera oris_render_gl Eigen3::Eigen)
   else()
     message(STATUS "oris_viewer_qa: no GL/glext.h, the Solver QA view is not built")
   endif()

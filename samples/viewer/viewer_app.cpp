@@ -13,16 +13,19 @@
 
 #include "arg_parser.h"
 #include "command_files.h"
-#include "oris/importer/capture_io.h"
-#include "oris/importer/clip_overrides_bake.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/rig_description_io.h"
+#include "oris/importer/formats/capture_io.h"
+#include "oris/importer/retarget/clip_overrides_bake.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/formats/load_rig.h"
+#include "oris/importer/formats/rig_description_io.h"
 #include "oris/loader/load_clip.h"
 #include "oris/render/png.h"
 #include "viewer_scene.h"
 #include "viewer_ui.h"
 #if ORIS_VIEWER_HAS_QA
 #include "capture_qa_view.h"
+
+using namespace oris::importer;
 #endif
 
 namespace oris::viewer {

@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "oris/render/gpu_morph_pipeline.h"
-#include "oris/render/offscreen_context.h"  // ShadedStyle
+#include "oris/render/shaded_style.h"
 #include "oris/render/render_error.h"
 #include "oris/runtime/gpu_morph_frame.h"
 

@@ -8,7 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "oris/importer/input_error.h"
+#include "oris/importer/core/input_error.h"
+
+using namespace oris::importer;
 
 namespace oris::viewer {
 

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "oris/importer/input_error.h"
-#include "oris/importer/overrides_io.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/formats/overrides_io.h"
 #include "oris/runtime/compiled_overrides.h"
 #include "oris/runtime/mirror_overrides.h"
+
+using namespace oris::importer;
 
 namespace oris::viewer {
 

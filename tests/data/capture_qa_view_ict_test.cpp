@@ -16,15 +16,18 @@
 #include <vector>
 
 #include "capture_qa_view.h"
-#include "oris/importer/capture_io.h"
-#include "oris/importer/point_cache_io.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/weights_csv_io.h"
+#include "oris/importer/formats/capture_io.h"
+#include "oris/importer/formats/point_cache_io.h"
+#include "oris/importer/formats/load_rig.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/formats/weights_csv_io.h"
 #include "oris/render/image.h"
 #include "oris/render/offscreen_context.h"
 #include "oris/render/png.h"
 #include "run_oris.h"
 #include "test_data.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -34,7 +37,7 @@ using oris::test::run_oris;
 std::string ict_rig_path() { return oris::test::build_data_dir() + "/ict/ict.rig.json"; }
 std::string facecap_path() { return oris::test::shared_data_dir() + "/facecap/derived/facecap_weights_frames.csv"; }
 
-std::vector<float> rig_units(const oris::PointCache& cache, int frame, double unit_m) {
+std::vector<float> rig_units(const oris::importer::PointCache& cache, int frame, double unit_m) {
   const float* p = cache.sample(frame - static_cast<int>(cache.start_frame));
   std::vector<float> out(static_cast<size_t>(cache.point_count) * 3);
   for (size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(p[i] / unit_m);
@@ -46,17 +49,17 @@ TEST(CaptureQaViewIct, TheSolvedFrameReprojectsOntoTheTrackedMarkers) {
   ORIS_REQUIRE_PATH(facecap_path());
   const fs::path dir = oris::test::fresh_temp_dir("capture_qa_view_ict");
   // The facecap frame with the mouth most open, alone.
-  const oris::WeightsTable table = oris::read_weights_csv(facecap_path());
+  const oris::importer::WeightsTable table = oris::importer::read_weights_csv(facecap_path());
   const auto jaw = std::find(table.names.begin(), table.names.end(), "jawOpen");
   ASSERT_NE(jaw, table.names.end());
   Eigen::Index row = 0;
   table.values.col(jaw - table.names.begin()).maxCoeff(&row);
-  oris::WeightsTable one;
+  oris::importer::WeightsTable one;
   one.names = table.names;
   one.values = table.values.middleRows(row, 1);
   one.frames = {table.frames[static_cast<size_t>(row)]};
   const int frame = one.frames[0];
-  oris::write_weights_csv(one, (dir / "w.csv").string());
+  oris::importer::write_weights_csv(one, (dir / "w.csv").string());
   const auto synth = run_oris({"synth", "--rig", ict_rig_path(), "--weights", (dir / "w.csv").string(), "--out",
                                (dir / "synth").string(), "--threads", "2", "--quiet"});
   ASSERT_EQ(synth.exit_code, 0) << synth.err;
@@ -69,12 +72,12 @@ TEST(CaptureQaViewIct, TheSolvedFrameReprojectsOntoTheTrackedMarkers) {
   const auto solve = run_oris(solve_args);
   ASSERT_EQ(solve.exit_code, 0) << solve.err;
 
-  const oris::LoadedRig rig = oris::load_rig(ict_rig_path());
-  const oris::Capture capture = oris::read_capture((dir / "synth/capture.json").string());
-  oris::validate_capture_against_rig(capture, rig.description, "capture.json");
+  const oris::importer::LoadedRig rig = oris::importer::load_rig(ict_rig_path());
+  const oris::importer::Capture capture = oris::importer::read_capture((dir / "synth/capture.json").string());
+  oris::importer::validate_capture_against_rig(capture, rig.description, "capture.json");
   const double unit_m = rig.rig.unit_m;
-  const std::vector<float> truth = rig_units(oris::read_point_cache((dir / "synth/truth.pc2").string()), frame, unit_m);
-  const std::vector<float> solved = rig_units(oris::read_point_cache((dir / "solved.pc2").string()), frame, unit_m);
+  const std::vector<float> truth = rig_units(oris::importer::read_point_cache((dir / "synth/truth.pc2").string()), frame, unit_m);
+  const std::vector<float> solved = rig_units(oris::importer::read_point_cache((dir / "solved.pc2").string()), frame, unit_m);
   std::vector<float> neutral;
   for (int v = 0; v < rig.rig.vertex_count(); ++v)
     for (int c = 0; c < 3; ++c) neutral.push_back(static_cast<float>(rig.rig.neutral(v, c)));
@@ -85,7 +88,7 @@ TEST(CaptureQaViewIct, TheSolvedFrameReprojectsOntoTheTrackedMarkers) {
 
   oris::render::OffscreenContext gl(64, 64);
   const oris::viewer::CaptureQaStyle style;
-  for (const oris::Camera& camera : capture.cameras) {
+  for (const oris::importer::Camera& camera : capture.cameras) {
     auto qa = [&](const std::vector<float>& mesh) {
       return oris::viewer::make_capture_qa_frame(capture, rig.description, frame, camera.name, mesh.data(), nv);
     };

@@ -5,9 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "oris/importer/input_error.h"
-#include "oris/importer/rig_io.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/formats/rig_gltf_io.h"
 #include "test_data.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -37,7 +39,7 @@ std::vector<std::string> arkit_names() {
 
 TEST(FacecapRig, HeadLoadsWithTheArkitTargets) {
   ORIS_REQUIRE_PATH(decoded_path());
-  const oris::BlendshapeRig rig = oris::load_rig_gltf(decoded_path(), "head");
+  const oris::importer::BlendshapeRig rig = oris::importer::load_rig_gltf(decoded_path(), "head");
   EXPECT_EQ(rig.vertex_count(), 2694);
   EXPECT_EQ(rig.triangles.rows(), 5032);
   ASSERT_EQ(rig.shape_count(), 52);
@@ -52,20 +54,20 @@ TEST(FacecapRig, HeadLoadsWithTheArkitTargets) {
 
 TEST(FacecapRig, WithoutANameTheOnlyMeshWithTargetsIsPicked) {
   ORIS_REQUIRE_PATH(decoded_path());
-  const oris::BlendshapeRig rig = oris::load_rig_gltf(decoded_path());
+  const oris::importer::BlendshapeRig rig = oris::importer::load_rig_gltf(decoded_path());
   EXPECT_EQ(rig.vertex_count(), 2694);
   EXPECT_EQ(rig.shape_count(), 52);
   // The rigid meshes load by their node names too (530 vertices per eye, SOURCE.txt).
-  EXPECT_EQ(oris::load_rig_gltf(decoded_path(), "eyeLeft").vertex_count(), 530);
-  EXPECT_EQ(oris::load_rig_gltf(decoded_path(), "eyeLeft").shape_count(), 0);
+  EXPECT_EQ(oris::importer::load_rig_gltf(decoded_path(), "eyeLeft").vertex_count(), 530);
+  EXPECT_EQ(oris::importer::load_rig_gltf(decoded_path(), "eyeLeft").shape_count(), 0);
 }
 
 TEST(FacecapRig, UnknownMeshNameListsTheMeshes) {
   ORIS_REQUIRE_PATH(decoded_path());
   try {
-    oris::load_rig_gltf(decoded_path(), "face");
+    oris::importer::load_rig_gltf(decoded_path(), "face");
     FAIL() << "expected an InputError";
-  } catch (const oris::InputError& e) {
+  } catch (const oris::importer::InputError& e) {
     EXPECT_EQ(e.file(), decoded_path());
     EXPECT_EQ(e.path(), "meshes");
     EXPECT_NE(e.expected().find("'head'"), std::string::npos) << e.what();
@@ -76,9 +78,9 @@ TEST(FacecapRig, OriginalWithMeshoptCompressionIsRefusedClearly) {
   const std::string path = oris::test::shared_data_dir() + "/facecap/facecap.glb";
   ORIS_REQUIRE_PATH(path);
   try {
-    oris::load_rig_gltf(path, "head");
+    oris::importer::load_rig_gltf(path, "head");
     FAIL() << "expected an InputError";
-  } catch (const oris::InputError& e) {
+  } catch (const oris::importer::InputError& e) {
     EXPECT_EQ(e.file(), path);
     EXPECT_EQ(e.path(), "extensionsRequired");
     EXPECT_NE(e.expected().find("unsupported required extension"), std::string::npos) << e.what();

@@ -3,9 +3,12 @@
 
 #include <cmath>
 
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/weights_csv_io.h"
+#include "oris/importer/formats/load_rig.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/formats/weights_csv_io.h"
 #include "test_data.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -13,7 +16,7 @@ namespace {
 TEST(FormatsData, ReadsFacecapWeightsCsv) {
   const std::string path = oris::test::shared_data_dir() + "/facecap/derived/facecap_weights_frames.csv";
   ORIS_REQUIRE_PATH(path);
-  const oris::WeightsTable t = oris::read_weights_csv(path);
+  const oris::importer::WeightsTable t = oris::importer::read_weights_csv(path);
   ASSERT_EQ(t.frames.size(), 335u);
   ASSERT_EQ(t.names.size(), 52u);  // the 52 ARKit blendshapes
   EXPECT_EQ(t.names.front(), "browInnerUp");
@@ -30,7 +33,7 @@ TEST(FormatsData, ReadsFacecapWeightsCsv) {
 TEST(FormatsData, LoadsIctRigDescriptionWithItsMesh) {
   const std::string path = oris::test::build_data_dir() + "/ict/ict.rig.json";
   ORIS_REQUIRE_PATH(path);
-  const oris::LoadedRig loaded = oris::load_rig(path);
+  const oris::importer::LoadedRig loaded = oris::importer::load_rig(path);
   EXPECT_EQ(loaded.rig.vertex_count(), 26719);
   EXPECT_EQ(loaded.rig.shape_count(), 53);
   EXPECT_EQ(loaded.rig.unit_m, 0.01);  // ICT-FaceKit is in centimetres

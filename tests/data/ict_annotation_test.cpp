@@ -2,7 +2,7 @@
 // The expectations come from ICT's own layout (README.upstream.md: face region = vertices 0..9408,
 // eyeballs 21451..23020 (+X) and 23021..24590, +Y up, +Z forward, cm) and are recomputed here from the
 // triangles without the library's topology code.
-#include "oris/importer/ict_annotation.h"
+#include "oris/importer/rig/ict_annotation.h"
 
 #include <gtest/gtest.h>
 
@@ -12,9 +12,11 @@
 #include <map>
 #include <set>
 
-#include "oris/importer/input_error.h"
-#include "oris/importer/rig_io.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/formats/rig_obj_io.h"
 #include "test_data.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -23,8 +25,8 @@ constexpr int kFaceLast = 9408;
 std::string neutral_obj() { return oris::test::build_data_dir() + "/ict-facekit/FaceXModel/generic_neutral_mesh.obj"; }
 
 struct Ict {
-  oris::BlendshapeRig rig;
-  oris::RigDescription desc;
+  oris::importer::BlendshapeRig rig;
+  oris::importer::RigDescription desc;
   std::set<std::pair<int, int>> edges;             // every triangle side, (min, max)
   std::vector<std::set<int>> face_boundary;        // the face region's boundary components, by vertices
   std::set<int> mouth, eye_L, eye_R, outer;        // ... identified
@@ -43,14 +45,14 @@ Eigen::Vector3d centroid(const Ict& ict, const std::set<int>& vs) {
 const Ict& ict() {
   static const Ict loaded = [] {
     Ict out;
-    const oris::ObjMesh mesh = oris::load_obj(neutral_obj());
+    const oris::importer::ObjMesh mesh = oris::importer::load_obj(neutral_obj());
     out.rig.neutral = mesh.positions;
     out.rig.triangles = mesh.triangles;
     out.rig.unit_m = 0.01;
-    out.desc = oris::annotate_ict(out.rig);
+    out.desc = oris::importer::annotate_ict(out.rig);
     // Edges, and the face region's boundary: sides of exactly one triangle among the face's triangles.
     std::map<std::pair<int, int>, int> face_side_count;
-    const oris::Triangles& F = out.rig.triangles;
+    const oris::importer::Triangles& F = out.rig.triangles;
     for (int t = 0; t < F.rows(); ++t) {
       const bool in_face = F(t, 0) <= kFaceLast && F(t, 1) <= kFaceLast && F(t, 2) <= kFaceLast;
       for (int k = 0; k < 3; ++k) {
@@ -109,7 +111,7 @@ double distance_to_edges(const Ict& data, const std::vector<std::pair<int, int>>
   return best;
 }
 
-Eigen::Vector3d marker_position(const Ict& data, const oris::MarkerPoint& m) {
+Eigen::Vector3d marker_position(const Ict& data, const oris::importer::MarkerPoint& m) {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   for (int k = 0; k < 3; ++k) p += m.weights[static_cast<size_t>(k)] * position(data, m.vertices[static_cast<size_t>(k)]);
   return p;
@@ -129,8 +131,8 @@ TEST(IctAnnotation, FaceRegionHasTheFourKnownLoops) {
 
 TEST(IctAnnotation, AllSixContoursWithEnoughCandidates) {
   ORIS_REQUIRE_PATH(neutral_obj());
-  const oris::RigDescription& d = ict().desc;
-  for (const char* name : oris::kContourNames) ASSERT_TRUE(d.contours.count(name)) << name;
+  const oris::importer::RigDescription& d = ict().desc;
+  for (const char* name : oris::importer::kContourNames) ASSERT_TRUE(d.contours.count(name)) << name;
   EXPECT_GE(d.contours.at("lip_upper").candidates.size(), 5u);
   EXPECT_EQ(d.contours.at("lip_upper").candidates.size(), d.contours.at("lip_lower").candidates.size());
   for (const char* name : {"lid_upper_L", "lid_lower_L", "lid_upper_R", "lid_lower_R"})
@@ -238,7 +240,7 @@ TEST(IctAnnotation, EyeSpheresCarryTheLidMargins) {
   const std::map<std::string, std::pair<int, int>> eyeballs = {{"L", {21451, 23020}}, {"R", {23021, 24590}}};
   for (const auto& [eye, range] : eyeballs) {
     ASSERT_TRUE(data.desc.eyes.count(eye)) << eye;
-    const oris::Cornea& sphere = data.desc.eyes.at(eye);
+    const oris::importer::Cornea& sphere = data.desc.eyes.at(eye);
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = Eigen::Vector3d::Constant(-1e30);
     for (int v = range.first; v <= range.second; ++v) {
       lo = lo.cwiseMin(position(data, v));
@@ -291,7 +293,7 @@ TEST(IctAnnotation, MarkersAreSpreadOverTheVisibleSkin) {
   const auto mouth = opening_edges(data, data.mouth), eye_L = opening_edges(data, data.eye_L),
              eye_R = opening_edges(data, data.eye_R);
   for (size_t i = 0; i < markers.size(); ++i) {
-    const oris::MarkerPoint& m = markers[i];
+    const oris::importer::MarkerPoint& m = markers[i];
     char expected[16];
     std::snprintf(expected, sizeof expected, "m%03d", static_cast<int>(i % 1000));
     EXPECT_EQ(m.name, expected);
@@ -330,7 +332,7 @@ TEST(IctAnnotation, MarkersAreSpreadOverTheVisibleSkin) {
 TEST(IctAnnotation, FixedBorderCorrectiveAndRegions) {
   ORIS_REQUIRE_PATH(neutral_obj());
   const Ict& data = ict();
-  const oris::RigDescription& d = data.desc;
+  const oris::importer::RigDescription& d = data.desc;
   const std::set<int> fixed(d.fixed_vertices.begin(), d.fixed_vertices.end());
   EXPECT_EQ(fixed.size(), d.fixed_vertices.size());
   for (int v : data.outer) EXPECT_TRUE(fixed.count(v)) << "outer border vertex " << v << " not fixed";
@@ -360,8 +362,8 @@ TEST(IctAnnotation, FixedBorderCorrectiveAndRegions) {
 TEST(IctAnnotation, IsDeterministic) {
   ORIS_REQUIRE_PATH(neutral_obj());
   const Ict& data = ict();
-  const oris::RigDescription again = oris::annotate_ict(data.rig);
-  const oris::RigDescription& first = data.desc;
+  const oris::importer::RigDescription again = oris::importer::annotate_ict(data.rig);
+  const oris::importer::RigDescription& first = data.desc;
   ASSERT_EQ(again.markers.size(), first.markers.size());
   for (size_t i = 0; i < first.markers.size(); ++i) {
     EXPECT_EQ(again.markers[i].name, first.markers[i].name);
@@ -387,15 +389,15 @@ TEST(IctAnnotation, IsDeterministic) {
 
 TEST(IctAnnotation, RejectsAMeshWithoutIctTopology) {
   ORIS_REQUIRE_PATH(neutral_obj());
-  oris::BlendshapeRig rig = ict().rig;
+  oris::importer::BlendshapeRig rig = ict().rig;
   // The face's triangles gone: no mouth or eye openings to find.
   std::vector<int> kept;
   for (int t = 0; t < rig.triangles.rows(); ++t)
     if (rig.triangles.row(t).minCoeff() > kFaceLast) kept.push_back(t);
-  oris::Triangles F(static_cast<Eigen::Index>(kept.size()), 3);
+  oris::importer::Triangles F(static_cast<Eigen::Index>(kept.size()), 3);
   for (size_t i = 0; i < kept.size(); ++i) F.row(static_cast<Eigen::Index>(i)) = rig.triangles.row(kept[i]);
   rig.triangles = F;
-  EXPECT_THROW(oris::annotate_ict(rig), oris::InputError);
+  EXPECT_THROW(oris::importer::annotate_ict(rig), oris::importer::InputError);
 }
 
 }  // namespace

@@ -10,8 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "oris/importer/rig_io.h"
+#include "oris/importer/formats/rig_gltf_io.h"
 #include "test_data.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -54,7 +56,7 @@ std::vector<int> first_face(const std::string& path) {
 
 TEST(IctRig, HasIctsSizeNamesAndUnit) {
   ORIS_REQUIRE_PATH(rig_path());
-  const oris::BlendshapeRig rig = oris::load_rig_gltf(rig_path());
+  const oris::importer::BlendshapeRig rig = oris::importer::load_rig_gltf(rig_path());
   EXPECT_EQ(rig.vertex_count(), 26719);
   EXPECT_EQ(rig.triangles.rows(), 25836 * 2 + 548);  // 25,836 quads and 548 triangles (SOURCE.txt)
   EXPECT_DOUBLE_EQ(rig.unit_m, 0.01);
@@ -64,12 +66,12 @@ TEST(IctRig, HasIctsSizeNamesAndUnit) {
   const std::vector<std::string> expressions = indices.at("expressions").get<std::vector<std::string>>();
   ASSERT_EQ(expressions.size(), 53u);
   EXPECT_EQ(rig.shape_names, expressions);
-  for (const oris::Vertices& d : rig.deltas) EXPECT_EQ(d.rows(), 26719);
+  for (const oris::importer::Vertices& d : rig.deltas) EXPECT_EQ(d.rows(), 26719);
 }
 
 TEST(IctRig, KeepsTheObjTriangleOrderAndWinding) {
   ORIS_REQUIRE_PATH(rig_path());
-  const oris::BlendshapeRig rig = oris::load_rig_gltf(rig_path());
+  const oris::importer::BlendshapeRig rig = oris::importer::load_rig_gltf(rig_path());
   const std::vector<int> face = first_face(model_dir() + "/generic_neutral_mesh.obj");
   ASSERT_GE(face.size(), 3u);
   EXPECT_EQ(rig.triangles(0, 0), face[0] - 1);
@@ -84,7 +86,7 @@ TEST(IctRig, KeepsTheObjTriangleOrderAndWinding) {
 
 TEST(IctRig, DeltasAreShapeMinusNeutralOfTheObjs) {
   ORIS_REQUIRE_PATH(rig_path());
-  const oris::BlendshapeRig rig = oris::load_rig_gltf(rig_path());
+  const oris::importer::BlendshapeRig rig = oris::importer::load_rig_gltf(rig_path());
   const auto neutral = obj_vertices(model_dir() + "/generic_neutral_mesh.obj");
   ASSERT_EQ(neutral.size(), 26719u);
   for (int v : {0, 9408, 26718})

@@ -14,14 +14,15 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "oris/importer/creature_sculpt.h"
-#include "oris/importer/deformation_transfer.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/lip_sync_deformer.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/solve_contour_correspondence.h"
-#include "oris/importer/weight_columns.h"
-#include "oris/importer/weights_csv_io.h"
+#include "oris/importer/rig/creature_sculpt.h"
+#include "oris/importer/retarget/deformation_transfer.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/retarget/lip_sync_deformer.h"
+#include "oris/importer/formats/load_rig.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/solve/contour_correspondence.h"
+#include "oris/importer/formats/weight_columns.h"
+#include "oris/importer/formats/weights_csv_io.h"
 #include "oris/render/camera.h"
 #include "oris/render/offscreen_context.h"
 #include "oris/render/overlay.h"
@@ -31,6 +32,7 @@
 namespace {
 
 using namespace oris;
+using namespace oris::importer;
 
 std::string ict_rig_path() { return test::build_data_dir() + "/ict/ict.rig.json"; }
 std::string facecap_path() { return test::shared_data_dir() + "/facecap/derived/facecap_weights_frames.csv"; }

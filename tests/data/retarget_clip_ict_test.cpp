@@ -9,29 +9,32 @@
 #include <cmath>
 
 #include "oris/gltf/clip.h"
-#include "oris/importer/clip_retarget.h"
-#include "oris/importer/creature_sculpt.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/rig_gltf_mesh.h"
+#include "oris/importer/retarget/clip_retarget.h"
+#include "oris/importer/rig/creature_sculpt.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/formats/load_rig.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/formats/rig_gltf_io.h"
 #include "oris/loader/load_clip.h"
 #include "oris/runtime/player.h"
 #include "test_data.h"
+
+using namespace oris::importer;
 
 namespace {
 
 constexpr int kFrames = 12;
 
-const oris::LoadedRig& ict() {
-  static const oris::LoadedRig loaded = oris::load_rig(oris::test::build_data_dir() + "/ict/ict.rig.json");
+const oris::importer::LoadedRig& ict() {
+  static const oris::importer::LoadedRig loaded = oris::importer::load_rig(oris::test::build_data_dir() + "/ict/ict.rig.json");
   return loaded;
 }
 
 // The actor clip (metres).
 oris::gltf::Clip actor_clip() {
-  const oris::BlendshapeRig& rig = ict().rig;
+  const oris::importer::BlendshapeRig& rig = ict().rig;
   oris::gltf::Clip clip;
-  clip.mesh = oris::rig_gltf_mesh(rig, rig.unit_m, "actor", "ict.rig.json");
+  clip.mesh = oris::importer::rig_gltf_mesh(rig, rig.unit_m, "actor", "ict.rig.json");
   clip.mesh.unit_m = 1.0;
   clip.fps = 30.0;
   clip.time_origin_frame = clip.start_frame = 1;
@@ -78,31 +81,31 @@ double max_distance(const std::vector<float>& a, const std::vector<float>& b) {
 TEST(RetargetClipIct, OntoItselfThroughTheRuntimeReproducesTheActor) {
   ORIS_REQUIRE_PATH(oris::test::build_data_dir() + "/ict/ict.rig.json");
   const oris::gltf::Clip clip = actor_clip();
-  oris::ClipRetargetOptions options;
+  oris::importer::ClipRetargetOptions options;
   options.threads = 2;
   options.actor_description = &ict().description;
-  const oris::ClipRetargetResult r = oris::retarget_clip(clip, ict().rig, "actor.glb", "ict.glb", options);
+  const oris::importer::ClipRetargetResult r = oris::importer::retarget_clip(clip, ict().rig, "actor.glb", "ict.glb", options);
   EXPECT_EQ(r.shapes_from_creature, 53);
   ASSERT_TRUE(r.creature.correctives.has_value());
   const auto meshes = play(clip, r.creature);
   double worst = 0.0;
   for (int i = 0; i < kFrames; ++i) worst = std::max(worst, max_distance(meshes[0][size_t(i)], meshes[1][size_t(i)]));
-  RecordProperty("worst_self_retarget_error_m", oris::message_number(worst));
+  RecordProperty("worst_self_retarget_error_m", oris::importer::message_number(worst));
   EXPECT_LT(worst, 1e-5);
 }
 
 TEST(RetargetClipIct, TheWideMouthCreaturePlaysAndDiffers) {
   ORIS_REQUIRE_PATH(oris::test::build_data_dir() + "/ict/ict.rig.json");
-  const oris::BlendshapeRig& rig = ict().rig;
-  oris::BlendshapeRig creature;
-  creature.neutral = oris::sculpt_wide_mouth(rig.neutral, ict().description, "ict.rig.json").neutral;
+  const oris::importer::BlendshapeRig& rig = ict().rig;
+  oris::importer::BlendshapeRig creature;
+  creature.neutral = oris::importer::sculpt_wide_mouth(rig.neutral, ict().description, "ict.rig.json").neutral;
   creature.triangles = rig.triangles;
   creature.unit_m = rig.unit_m;
   const oris::gltf::Clip clip = actor_clip();
-  oris::ClipRetargetOptions options;
+  oris::importer::ClipRetargetOptions options;
   options.threads = 2;
   options.actor_description = &ict().description;
-  const oris::ClipRetargetResult r = oris::retarget_clip(clip, creature, "actor.glb", "creature.glb", options);
+  const oris::importer::ClipRetargetResult r = oris::importer::retarget_clip(clip, creature, "actor.glb", "creature.glb", options);
   EXPECT_EQ(r.shapes_transferred, 53);
   ASSERT_TRUE(r.creature.correctives.has_value());
   EXPECT_GT(r.largest_corrective_mm, 0.1);
@@ -114,15 +117,15 @@ TEST(RetargetClipIct, TheWideMouthCreaturePlaysAndDiffers) {
     apart = std::max(apart, max_distance(meshes[0][size_t(i)], meshes[1][size_t(i)]));
   }
   EXPECT_GT(apart, 5e-3);  // the snout and the wider mouth
-  RecordProperty("factor_s", oris::message_number(r.factor_s));
-  RecordProperty("correctives_s", oris::message_number(r.correctives_s));
+  RecordProperty("factor_s", oris::importer::message_number(r.factor_s));
+  RecordProperty("correctives_s", oris::importer::message_number(r.correctives_s));
 }
 
 TEST(RetargetClipIct, AnotherTopologyIsAnError) {
   ORIS_REQUIRE_PATH(oris::test::build_data_dir() + "/ict/ict.rig.json");
-  oris::BlendshapeRig creature = ict().rig;
+  oris::importer::BlendshapeRig creature = ict().rig;
   std::swap(creature.triangles(100, 0), creature.triangles(100, 1));  // one triangle turned over
-  EXPECT_THROW(oris::retarget_clip(actor_clip(), creature, "actor.glb", "creature.glb"), oris::InputError);
+  EXPECT_THROW(oris::importer::retarget_clip(actor_clip(), creature, "actor.glb", "creature.glb"), oris::importer::InputError);
 }
 
 }  // namespace

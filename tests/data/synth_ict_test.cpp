@@ -4,9 +4,10 @@
 
 #include <filesystem>
 
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/weight_columns.h"
-#include "oris/importer/weights_csv_io.h"
+#include "oris/importer/formats/load_rig.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/formats/weight_columns.h"
+#include "oris/importer/formats/weights_csv_io.h"
 #include "oris/render/camera.h"
 #include "oris/synth/curve_tracing.h"
 #include "oris/synth/helmet_cameras.h"
@@ -19,6 +20,7 @@
 namespace {
 
 using namespace oris;
+using namespace oris::importer;
 using namespace oris::synth;
 using render::FaceLabel;
 

@@ -22,7 +22,9 @@
 #include <vector>
 
 #include "oris/gltf/clip.h"
-#include "oris/importer/point_cache_io.h"
+#include "oris/importer/formats/point_cache_io.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -85,7 +87,7 @@ std::pair<double, double> compare_clips(const std::string& pa, const std::string
 }
 
 double compare_pc2(const std::string& pa, const std::string& pb) {
-  const oris::PointCache a = oris::read_point_cache(pa), b = oris::read_point_cache(pb);
+  const oris::importer::PointCache a = oris::importer::read_point_cache(pa), b = oris::importer::read_point_cache(pb);
   if (a.point_count != b.point_count || a.sample_count != b.sample_count || a.start_frame != b.start_frame)
     fail(pa + " and " + pb + ": points, samples or start frame differ");
   double worst = 0;

@@ -3,7 +3,7 @@
 // and the unit test that replays seeds, the committed corpus and deterministic mutations
 // (tests/unit/importer_readers_fuzz_test.cpp).
 //
-// Properties, for any bytes: the reader returns or throws oris::InputError whose message names the file
+// Properties, for any bytes: the reader returns or throws oris::importer::InputError whose message names the file
 // ("fuzz.input"); nothing else escapes. A file that parses is written back with the matching writer and
 // must parse again to the same counts (what the writer emits, the reader takes).
 #pragma once
@@ -12,13 +12,15 @@
 #include <string>
 #include <vector>
 
-#include "oris/importer/capture_io.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/overrides_io.h"
-#include "oris/importer/point_cache_io.h"
-#include "oris/importer/rig_description_io.h"
+#include "oris/importer/formats/capture_io.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/formats/overrides_io.h"
+#include "oris/importer/formats/point_cache_io.h"
+#include "oris/importer/formats/rig_description_io.h"
 
 namespace oris::fuzz {
+
+using namespace oris::importer;  // the readers under test
 
 enum class ImporterReader { kRigDescription, kCapture, kPointCache, kOverrides };
 
@@ -38,7 +40,7 @@ constexpr const char* kFuzzPath = "fuzz.input";
 inline std::string parse_and_round_trip(ImporterReader reader, const std::string& bytes) {
   switch (reader) {
     case ImporterReader::kRigDescription: {
-      const RigDescription a = parse_rig_description(bytes, kFuzzPath);
+      const importer::RigDescription a = parse_rig_description(bytes, kFuzzPath);
       const RigDescription b = parse_rig_description(format_rig_description(a), "round trip");
       if (a.markers.size() != b.markers.size() || a.contours.size() != b.contours.size() ||
           a.fixed_vertices != b.fixed_vertices)
@@ -46,7 +48,7 @@ inline std::string parse_and_round_trip(ImporterReader reader, const std::string
       return "";
     }
     case ImporterReader::kCapture: {
-      const Capture a = parse_capture(bytes, kFuzzPath);
+      const importer::Capture a = parse_capture(bytes, kFuzzPath);
       const Capture b = parse_capture(format_capture(a), "round trip");
       if (a.frames.size() != b.frames.size() || a.cameras.size() != b.cameras.size() ||
           a.frame_count != b.frame_count || a.first_frame != b.first_frame)
@@ -54,7 +56,7 @@ inline std::string parse_and_round_trip(ImporterReader reader, const std::string
       return "";
     }
     case ImporterReader::kPointCache: {
-      const PointCache a = parse_point_cache(bytes, kFuzzPath);
+      const importer::PointCache a = parse_point_cache(bytes, kFuzzPath);
       const PointCache b = parse_point_cache(encode_point_cache(a), "round trip");
       if (a.point_count != b.point_count || a.sample_count != b.sample_count || a.positions != b.positions)
         return "the point cache changed in a round trip";
@@ -75,7 +77,7 @@ inline std::string check_importer_reader(ImporterReader reader, const uint8_t* d
   const std::string bytes(reinterpret_cast<const char*>(data), size);
   try {
     return parse_and_round_trip(reader, bytes);
-  } catch (const InputError& e) {
+  } catch (const importer::InputError& e) {
     const std::string message = e.what();
     // A file the reader accepted must also be accepted after the round trip ("round trip" errors).
     if (message.find(kFuzzPath) == std::string::npos) return "an error that does not name the file: " + message;
@@ -115,7 +117,7 @@ inline std::vector<std::string> importer_reader_seeds(ImporterReader reader) {
                          {"frame": 1003}]})",
       };
     case ImporterReader::kPointCache: {
-      PointCache cache;
+      importer::PointCache cache;
       cache.point_count = 3;
       cache.sample_count = 2;
       cache.start_frame = 1001;

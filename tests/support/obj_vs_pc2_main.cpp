@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "oris/importer/point_cache_io.h"
+#include "oris/importer/formats/point_cache_io.h"
+
+using namespace oris::importer;
 
 int main(int argc, char** argv) {
   if (argc != 5) {
@@ -27,7 +29,7 @@ int main(int argc, char** argv) {
       if (!(fields >> x >> y >> z)) throw std::runtime_error(std::string(argv[1]) + ": bad line " + line);
       obj.insert(obj.end(), {x, y, z});
     }
-    const oris::PointCache cache = oris::read_point_cache(argv[2]);
+    const oris::importer::PointCache cache = oris::importer::read_point_cache(argv[2]);
     const int sample = std::stoi(argv[3]) - static_cast<int>(std::lround(cache.start_frame));
     if (sample < 0 || sample >= cache.sample_count)
       throw std::runtime_error("frame " + std::string(argv[3]) + " not in the PC2");

@@ -12,12 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "oris/importer/creature_sculpt.h"
-#include "oris/importer/deformation_transfer.h"
+#include "oris/importer/rig/creature_sculpt.h"
+#include "oris/importer/retarget/deformation_transfer.h"
 #include "oris/runtime/clip.h"
 #include "procedural_setup.h"
 
 namespace oris::test {
+
+using namespace oris::importer;  // test helpers speak the importer's types
 
 constexpr int kRuntimeClipStartFrame = 100, kRuntimeClipFrames = 24;
 
@@ -41,8 +43,8 @@ inline float animated_weight(const AnimatedShape& s, int i) {
   return float(s.peak * 0.5 * (1.0 - std::cos(2.0 * 3.14159265358979323846 * t)));
 }
 
-inline runtime::NodeData procedural_runtime_node(const std::string& name, const Vertices& neutral,
-                                                 const BlendshapeRig& shapes_rig, const RigDescription& desc,
+inline runtime::NodeData procedural_runtime_node(const std::string& name, const importer::Vertices& neutral,
+                                                 const importer::BlendshapeRig& shapes_rig, const importer::RigDescription& desc,
                                                  const runtime::ClipData& clip) {
   const double m = shapes_rig.unit_m;
   runtime::NodeData node;
@@ -52,7 +54,7 @@ inline runtime::NodeData procedural_runtime_node(const std::string& name, const 
   for (Eigen::Index f = 0; f < shapes_rig.triangles.rows(); ++f)
     for (int c = 0; c < 3; ++c) node.triangles.push_back(uint32_t(shapes_rig.triangles(f, c)));
   std::vector<std::vector<float>> dense;
-  for (const Vertices& d : shapes_rig.deltas) {
+  for (const importer::Vertices& d : shapes_rig.deltas) {
     std::vector<float> t(size_t(d.rows()) * 3);
     for (Eigen::Index v = 0; v < d.rows(); ++v)
       for (int c = 0; c < 3; ++c) t[size_t(v) * 3 + size_t(c)] = float(d(v, c) * m);
@@ -108,7 +110,7 @@ inline std::shared_ptr<const runtime::Clip> procedural_runtime_clip() {
     data.frame_count = kRuntimeClipFrames;
     data.nodes.push_back(procedural_runtime_node("actor", s.rig.neutral, s.rig, s.desc, data));
     const CreatureSculpt sculpt = sculpt_wide_mouth(s.rig.neutral, s.desc, "procedural");
-    const BlendshapeRig creature = transfer_blendshapes(s.rig, sculpt.neutral, s.desc.fixed_vertices);
+    const importer::BlendshapeRig creature = transfer_blendshapes(s.rig, sculpt.neutral, s.desc.fixed_vertices);
     data.nodes.push_back(procedural_runtime_node("creature", creature.neutral, creature, s.desc, data));
     std::string error;
     std::shared_ptr<const runtime::Clip> c = runtime::Clip::create(std::move(data), &error);

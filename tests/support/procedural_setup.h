@@ -3,15 +3,17 @@
 
 #include <vector>
 
-#include "oris/importer/procedural_face.h"
+#include "oris/importer/rig/procedural_face.h"
 #include "oris/synth/helmet_cameras.h"
 
 namespace oris::test {
 
+using namespace oris::importer;  // test helpers speak the importer's types
+
 struct ProceduralSetup {
-  BlendshapeRig rig = make_procedural_face();
-  RigDescription desc = annotate_procedural(rig);
-  std::vector<Camera> cameras = default_helmet_cameras(rig, desc);
+  importer::BlendshapeRig rig = make_procedural_face();
+  importer::RigDescription desc = annotate_procedural(rig);
+  std::vector<importer::Camera> cameras = synth::default_helmet_cameras(rig, desc);
 };
 
 inline const ProceduralSetup& procedural_setup() {

@@ -10,10 +10,12 @@
 #include <filesystem>
 #include <string>
 
-#include "oris/importer/point_cache.h"
+#include "oris/importer/formats/point_cache.h"
 #include "run_oris.h"
 
 namespace oris::test {
+
+using namespace oris::importer;  // test helpers speak the importer's types
 
 struct ProceduralShot {
   std::filesystem::path dir, rig, capture;
@@ -51,7 +53,7 @@ struct RemoveDirIfAllPassed {
 
 // The largest per-vertex Euclidean distance (metres) between two caches of the same shape; fails the
 // test (returning infinity) when their counts or start frames differ.
-inline double max_vertex_distance_m(const PointCache& a, const PointCache& b) {
+inline double max_vertex_distance_m(const importer::PointCache& a, const importer::PointCache& b) {
   EXPECT_EQ(a.point_count, b.point_count);
   EXPECT_EQ(a.sample_count, b.sample_count);
   EXPECT_EQ(a.start_frame, b.start_frame);

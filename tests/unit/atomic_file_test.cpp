@@ -1,4 +1,4 @@
-#include "oris/importer/atomic_file.h"
+#include "oris/importer/core/atomic_file.h"
 
 #include <gtest/gtest.h>
 
@@ -9,11 +9,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include "oris/importer/commit_group.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/temp_file_registry.h"
+#include "oris/importer/core/commit_group.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/core/temp_file_registry.h"
 
 #include <sys/stat.h>
+
+using namespace oris::importer;
 
 namespace {
 
@@ -24,8 +26,8 @@ fs::path fresh_dir(const char* name) { return oris::test::fresh_temp_dir(std::st
 TEST(AtomicFile, WritesAndReadsBack) {
   fs::path d = fresh_dir("rw");
   const std::string path = (d / "out.bin").string();
-  oris::write_file_atomically(path, std::string("abc\0def", 7));
-  EXPECT_EQ(oris::read_file(path), std::string("abc\0def", 7));
+  oris::importer::write_file_atomically(path, std::string("abc\0def", 7));
+  EXPECT_EQ(oris::importer::read_file(path), std::string("abc\0def", 7));
   EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);  // no temp left
   fs::remove_all(d);
 }
@@ -33,7 +35,7 @@ TEST(AtomicFile, WritesAndReadsBack) {
 TEST(AtomicFile, UncommittedLeavesNothing) {
   fs::path d = fresh_dir("abort");
   {
-    oris::AtomicFile f((d / "never.json").string());
+    oris::importer::AtomicFile f((d / "never.json").string());
     std::ofstream(f.temp_path()) << "partial";
     EXPECT_TRUE(fs::exists(f.temp_path()));
   }  // destroyed without commit, as when a run fails
@@ -43,16 +45,16 @@ TEST(AtomicFile, UncommittedLeavesNothing) {
 
 TEST(AtomicFile, UnwritableDestinationNamesThePath) {
   try {
-    oris::write_file_atomically("/nonexistent-dir/x.json", "x");
+    oris::importer::write_file_atomically("/nonexistent-dir/x.json", "x");
     FAIL() << "expected InputError";
-  } catch (const oris::InputError& e) {
+  } catch (const oris::importer::InputError& e) {
     EXPECT_EQ(e.file(), "/nonexistent-dir/x.json");
     EXPECT_NE(std::string(e.what()).find("could not be created"), std::string::npos);
   }
 }
 
 TEST(AtomicFile, MissingInputNamesThePath) {
-  EXPECT_THROW(oris::read_file("/nonexistent-dir/in.json"), oris::InputError);
+  EXPECT_THROW(oris::importer::read_file("/nonexistent-dir/in.json"), oris::importer::InputError);
 }
 
 size_t entries(const fs::path& d) {
@@ -68,19 +70,19 @@ TEST(AtomicFile, DestinationThatIsNotARegularFileIsRefused) {
   fs::create_directories(folder);
   for (const auto& [path, kind] : {std::pair{fifo, "a FIFO"}, std::pair{folder, "a folder"}}) {
     try {
-      oris::write_file_atomically(path.string(), "x");
+      oris::importer::write_file_atomically(path.string(), "x");
       ADD_FAILURE() << "expected InputError for " << path;
-    } catch (const oris::InputError& e) {
+    } catch (const oris::importer::InputError& e) {
       EXPECT_EQ(e.file(), path.string());
       EXPECT_NE(std::string(e.what()).find(kind), std::string::npos) << e.what();
     }
   }
   // Became a FIFO after the temporary file was written: the commit refuses and the temporary goes.
   {
-    oris::AtomicFile late((d / "late").string());
+    oris::importer::AtomicFile late((d / "late").string());
     std::ofstream(late.temp_path()) << "data";
     ASSERT_EQ(::mkfifo((d / "late").c_str(), 0600), 0);
-    EXPECT_THROW(late.commit(), oris::InputError);
+    EXPECT_THROW(late.commit(), oris::importer::InputError);
   }
   struct stat st {};
   ASSERT_EQ(::stat(fifo.c_str(), &st), 0);
@@ -92,15 +94,15 @@ TEST(AtomicFile, DestinationThatIsNotARegularFileIsRefused) {
 // Outputs committed inside a CommitGroup appear only when the group commits, all together.
 TEST(CommitGroup, OutputsAppearTogetherWhenTheGroupCommits) {
   fs::path d = fresh_dir("group_commit");
-  oris::CommitGroup group;
-  oris::write_file_atomically((d / "a").string(), "A");
-  oris::write_file_atomically((d / "b").string(), "B");
+  oris::importer::CommitGroup group;
+  oris::importer::write_file_atomically((d / "a").string(), "A");
+  oris::importer::write_file_atomically((d / "b").string(), "B");
   EXPECT_FALSE(fs::exists(d / "a"));
   EXPECT_FALSE(fs::exists(d / "b"));
   EXPECT_EQ(group.pending(), 2u);
   group.commit();
-  EXPECT_EQ(oris::read_file((d / "a").string()), "A");
-  EXPECT_EQ(oris::read_file((d / "b").string()), "B");
+  EXPECT_EQ(oris::importer::read_file((d / "a").string()), "A");
+  EXPECT_EQ(oris::importer::read_file((d / "b").string()), "B");
   EXPECT_EQ(entries(d), 2u);
   fs::remove_all(d);
 }
@@ -110,12 +112,12 @@ TEST(CommitGroup, UncommittedGroupLeavesNoOutput) {
   fs::path d = fresh_dir("group_abort");
   std::ofstream(d / "b") << "old b";
   {
-    oris::CommitGroup group;
-    oris::write_file_atomically((d / "a").string(), "A");
-    oris::write_file_atomically((d / "b").string(), "B");
+    oris::importer::CommitGroup group;
+    oris::importer::write_file_atomically((d / "a").string(), "A");
+    oris::importer::write_file_atomically((d / "b").string(), "B");
   }
   EXPECT_FALSE(fs::exists(d / "a"));
-  EXPECT_EQ(oris::read_file((d / "b").string()), "old b");
+  EXPECT_EQ(oris::importer::read_file((d / "b").string()), "old b");
   EXPECT_EQ(entries(d), 1u);
   fs::remove_all(d);
 }
@@ -123,14 +125,14 @@ TEST(CommitGroup, UncommittedGroupLeavesNoOutput) {
 // A destination that cannot be renamed onto fails the whole group before any rename.
 TEST(CommitGroup, OneBadDestinationRenamesNone) {
   fs::path d = fresh_dir("group_bad");
-  oris::CommitGroup group;
-  oris::write_file_atomically((d / "a").string(), "A");
-  oris::write_file_atomically((d / "b").string(), "B");
+  oris::importer::CommitGroup group;
+  oris::importer::write_file_atomically((d / "a").string(), "A");
+  oris::importer::write_file_atomically((d / "b").string(), "B");
   fs::create_directories(d / "b");  // turned into a folder before the commit
   try {
     group.commit();
     FAIL() << "expected InputError";
-  } catch (const oris::InputError& e) {
+  } catch (const oris::importer::InputError& e) {
     EXPECT_EQ(e.file(), (d / "b").string());
   }
   EXPECT_FALSE(fs::exists(d / "a"));
@@ -140,16 +142,16 @@ TEST(CommitGroup, OneBadDestinationRenamesNone) {
 
 TEST(CommitGroup, InnermostGroupCollects) {
   fs::path d = fresh_dir("group_nested");
-  oris::CommitGroup outer;
+  oris::importer::CommitGroup outer;
   {
-    oris::CommitGroup inner;
-    oris::write_file_atomically((d / "a").string(), "A");
+    oris::importer::CommitGroup inner;
+    oris::importer::write_file_atomically((d / "a").string(), "A");
     EXPECT_EQ(inner.pending(), 1u);
     EXPECT_EQ(outer.pending(), 0u);
     inner.commit();
   }
   EXPECT_TRUE(fs::exists(d / "a"));
-  oris::write_file_atomically((d / "b").string(), "B");
+  oris::importer::write_file_atomically((d / "b").string(), "B");
   EXPECT_EQ(outer.pending(), 1u);
   EXPECT_FALSE(fs::exists(d / "b"));
   outer.commit();
@@ -161,15 +163,15 @@ TEST(CommitGroup, InnermostGroupCollects) {
 TEST(TempFileRegistry, RemovesTheOpenTemporaryFilesOnly) {
   fs::path d = fresh_dir("registry");
   std::ofstream(d / "keep") << "an output already in place";
-  oris::AtomicFile open_file((d / "out").string());
+  oris::importer::AtomicFile open_file((d / "out").string());
   std::ofstream(open_file.temp_path()) << "partial";
   {
-    oris::AtomicFile closed((d / "done").string());
+    oris::importer::AtomicFile closed((d / "done").string());
     std::ofstream(closed.temp_path()) << "whole";
     closed.commit();
   }
   ASSERT_EQ(entries(d), 3u);
-  oris::remove_registered_temp_files();
+  oris::importer::remove_registered_temp_files();
   EXPECT_FALSE(fs::exists(open_file.temp_path()));
   EXPECT_TRUE(fs::exists(d / "keep"));
   EXPECT_TRUE(fs::exists(d / "done"));

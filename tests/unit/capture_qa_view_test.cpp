@@ -16,11 +16,12 @@
 #include <vector>
 
 #include "capture_qa_view.h"
-#include "oris/importer/camera_projection.h"
-#include "oris/importer/capture_io.h"
-#include "oris/importer/point_cache_io.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/weights_csv_io.h"
+#include "oris/importer/core/camera_projection.h"
+#include "oris/importer/formats/capture_io.h"
+#include "oris/importer/formats/point_cache_io.h"
+#include "oris/importer/formats/load_rig.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/formats/weights_csv_io.h"
 #include "oris/render/camera.h"
 #include "oris/render/image.h"
 #include "oris/render/offscreen_context.h"
@@ -28,6 +29,8 @@
 #include "oris/synth/synth_script.h"
 #include "procedural_shot.h"  // RemoveDirIfAllPassed
 #include "run_oris.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -44,9 +47,9 @@ constexpr int kFrame = 1001;  // row 140 of the scripted performance: the mouth 
 // through `oris` itself (default marker noise 0.3 px, dropout 2 %).
 struct QaShot {
   fs::path dir;
-  oris::LoadedRig rig;
-  oris::Capture capture;
-  oris::PointCache truth;
+  oris::importer::LoadedRig rig;
+  oris::importer::Capture capture;
+  oris::importer::PointCache truth;
   std::vector<std::uint32_t> triangles;
   std::vector<float> truth_frame;    // #V x 3 rig units, frame kFrame
   std::vector<float> neutral_frame;  // #V x 3 rig units
@@ -60,18 +63,18 @@ const QaShot& shot() {
                    out = k.dir / "synth";
     EXPECT_EQ(run_oris({"rig", "procedural", "--out", glb.string()}).exit_code, 0);
     EXPECT_EQ(run_oris({"rig", "annotate", glb.string(), "--preset", "procedural", "--out", rig.string()}).exit_code, 0);
-    const oris::WeightsTable script = oris::synth::scripted_performance();
-    oris::WeightsTable slice;
+    const oris::importer::WeightsTable script = oris::synth::scripted_performance();
+    oris::importer::WeightsTable slice;
     slice.names = script.names;
     slice.values = script.values.middleRows(140, 2);
     slice.frames = {kFrame, kFrame + 1};
-    oris::write_weights_csv(slice, weights.string());
+    oris::importer::write_weights_csv(slice, weights.string());
     const auto synth = run_oris({"synth", "--rig", rig.string(), "--weights", weights.string(), "--out", out.string(),
                                  "--threads", "2", "--quiet"});
     EXPECT_EQ(synth.exit_code, 0) << synth.err;
-    k.rig = oris::load_rig(rig.string());
-    k.capture = oris::read_capture((out / "capture.json").string());
-    k.truth = oris::read_point_cache((out / "truth.pc2").string());
+    k.rig = oris::importer::load_rig(rig.string());
+    k.capture = oris::importer::read_capture((out / "capture.json").string());
+    k.truth = oris::importer::read_point_cache((out / "truth.pc2").string());
     const auto& mesh = k.rig.rig;
     for (int f = 0; f < mesh.triangles.rows(); ++f)
       for (int c = 0; c < 3; ++c) k.triangles.push_back(static_cast<std::uint32_t>(mesh.triangles(f, c)));
@@ -86,7 +89,7 @@ const QaShot& shot() {
   return s;
 }
 
-const oris::Camera& first_camera() { return shot().capture.cameras.at(0); }
+const oris::importer::Camera& first_camera() { return shot().capture.cameras.at(0); }
 
 CaptureQaFrame qa_frame(const std::vector<float>& mesh, int frame = kFrame,
                         const std::string& camera = first_camera().name) {
@@ -143,15 +146,15 @@ bool has_color_near(const oris::render::RgbaImage& image, const Eigen::Vector2d&
 // The marker's skin point on `mesh` (rig units) projected through the camera: the test's own
 // reference, through the importer's projection.
 Eigen::Vector2d reference_projection(const std::string& marker, const std::vector<float>& mesh,
-                                     const oris::Camera& camera) {
-  for (const oris::MarkerPoint& m : shot().rig.description.markers) {
+                                     const oris::importer::Camera& camera) {
+  for (const oris::importer::MarkerPoint& m : shot().rig.description.markers) {
     if (m.name != marker) continue;
     Eigen::Vector3d x = Eigen::Vector3d::Zero();
     for (int k = 0; k < 3; ++k) {
       const size_t v = static_cast<size_t>(m.vertices[static_cast<size_t>(k)]);
       x += m.weights[static_cast<size_t>(k)] * Eigen::Vector3d(mesh[v * 3], mesh[v * 3 + 1], mesh[v * 3 + 2]);
     }
-    return oris::project(camera.projection, x);
+    return oris::importer::project(camera.projection, x);
   }
   ADD_FAILURE() << "no marker " << marker;
   return Eigen::Vector2d::Zero();
@@ -194,7 +197,7 @@ TEST(CaptureQaFrame, PairsTheTrackedMarkersOfTheCameraWithTheSolvedMeshsMarkers)
 }
 
 TEST(CaptureQaFrame, ReprojectionErrorIsSmallOnTheTruthAndLargeOnTheNeutral) {
-  for (const oris::Camera& camera : shot().capture.cameras) {
+  for (const oris::importer::Camera& camera : shot().capture.cameras) {
     const auto truth = oris::viewer::summarize(qa_frame(shot().truth_frame, kFrame, camera.name));
     const auto neutral = oris::viewer::summarize(qa_frame(shot().neutral_frame, kFrame, camera.name));
     // Synth noise: 0.3 px per axis, so a mean distance of about 0.38 px.
@@ -227,7 +230,7 @@ TEST(CaptureQaFrame, RefusesAnUnknownCameraAndAMeshTooSmallForTheMarkers) {
 }
 
 TEST(CaptureQaFrame, FitsTheCameraImageInsideTheViewportKeepingItsAspect) {
-  oris::Camera c;
+  oris::importer::Camera c;
   c.width = 1920;
   c.height = 1080;
   const QaViewport wide = oris::viewer::fit_camera_image(c, {0, 0, 800, 800});
@@ -278,7 +281,7 @@ TEST(CaptureQaView, DrawsTheMeshWhereTheRenderersOwnCameraSeesIt) {
   const auto image = draw_qa_full_size(shot().truth_frame, f, style);
 
   const auto& mesh = shot().rig.rig;
-  oris::render::MeshVertices vertices(mesh.vertex_count(), 3);
+  oris::render::Vertices vertices(mesh.vertex_count(), 3);
   for (int v = 0; v < mesh.vertex_count(); ++v)
     for (int c = 0; c < 3; ++c) vertices(v, c) = shot().truth_frame[static_cast<size_t>(v) * 3 + c];
   oris::render::PinholeCamera camera;

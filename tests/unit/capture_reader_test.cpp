@@ -2,7 +2,7 @@
 // valid files (header members in any order, "frames" before "cameras", the fuzz corpus seed), and for
 // malformed ones an InputError both ways, naming the same JSON path with the same message, except a
 // JSON syntax error, which both report as invalid JSON (the streaming reader naming the frame).
-#include "oris/importer/capture_reader.h"
+#include "oris/importer/formats/capture_reader.h"
 
 #include <gtest/gtest.h>
 
@@ -14,9 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "oris/importer/capture_io.h"
-#include "oris/importer/input_error.h"
+#include "oris/importer/formats/capture_io.h"
+#include "oris/importer/core/input_error.h"
 #include "temp_dir.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -50,15 +52,15 @@ std::string write(const std::filesystem::path& dir, const std::string& name, con
 }
 
 struct Outcome {
-  std::optional<oris::Capture> capture;
-  std::optional<oris::InputError> error;
+  std::optional<oris::importer::Capture> capture;
+  std::optional<oris::importer::InputError> error;
 };
 
-Outcome outcome(const std::function<oris::Capture()>& read) {
+Outcome outcome(const std::function<oris::importer::Capture()>& read) {
   Outcome o;
   try {
     o.capture = read();
-  } catch (const oris::InputError& e) {
+  } catch (const oris::importer::InputError& e) {
     o.error = e;
   }
   return o;
@@ -66,9 +68,9 @@ Outcome outcome(const std::function<oris::Capture()>& read) {
 
 // The same capture both ways (compared as written by format_capture, which prints every double exactly).
 void expect_same_capture(const std::string& path) {
-  const oris::Capture dom = oris::read_capture(path);
-  const oris::Capture streamed = oris::read_capture_streamed(path);
-  EXPECT_EQ(oris::format_capture(streamed), oris::format_capture(dom)) << path;
+  const oris::importer::Capture dom = oris::importer::read_capture(path);
+  const oris::importer::Capture streamed = oris::importer::read_capture_streamed(path);
+  EXPECT_EQ(oris::importer::format_capture(streamed), oris::importer::format_capture(dom)) << path;
   EXPECT_EQ(streamed.frames.size(), dom.frames.size());
 }
 
@@ -84,7 +86,7 @@ TEST(CaptureReader, ReadsTheSameCaptureAsTheWholeFileReader) {
     if (it.key() != "frames") reordered[it.key()] = it.value();
   const std::string frames_first = write(dir, "frames_first.json", reordered.dump(1));
   expect_same_capture(frames_first);
-  EXPECT_EQ(oris::read_capture_streamed(frames_first).frames.size(), 3u);
+  EXPECT_EQ(oris::importer::read_capture_streamed(frames_first).frames.size(), 3u);
   // No frames at all.
   ordered empty = valid_capture();
   empty["frames"] = ordered::array();
@@ -95,13 +97,13 @@ TEST(CaptureReader, ReadsTheSameCaptureAsTheWholeFileReader) {
 
 TEST(CaptureReader, HandsOutFramesOneAtATimeWithTheHeaderFirst) {
   const auto dir = oris::test::fresh_temp_dir("capture_reader_next");
-  oris::CaptureReader reader(write(dir, "c.json", valid_capture().dump()));
+  oris::importer::CaptureReader reader(write(dir, "c.json", valid_capture().dump()));
   EXPECT_EQ(reader.header().first_frame, 1001);
   EXPECT_EQ(reader.header().frame_count, 10);
   ASSERT_EQ(reader.header().cameras.size(), 2u);
   EXPECT_TRUE(reader.header().frames.empty());
   std::vector<int> numbers;
-  oris::CaptureFrame frame;
+  oris::importer::CaptureFrame frame;
   while (reader.next(frame)) numbers.push_back(frame.frame);
   EXPECT_EQ(numbers, (std::vector<int>{1001, 1002, 1004}));
   EXPECT_EQ(reader.frames_read(), 3u);
@@ -147,8 +149,8 @@ TEST(CaptureReader, RefusesWhatTheWholeFileReaderRefusesNamingTheSamePath) {
     ordered j = valid_capture();
     mutate(j);
     const std::string path = write(dir, "case" + std::to_string(index++) + ".json", j.dump(1));
-    const Outcome dom = outcome([&] { return oris::read_capture(path); });
-    const Outcome streamed = outcome([&] { return oris::read_capture_streamed(path); });
+    const Outcome dom = outcome([&] { return oris::importer::read_capture(path); });
+    const Outcome streamed = outcome([&] { return oris::importer::read_capture_streamed(path); });
     ASSERT_TRUE(dom.error) << name << ": the whole-file reader accepted it";
     ASSERT_TRUE(streamed.error) << name << ": the streaming reader accepted it";
     EXPECT_EQ(streamed.error->file(), path) << name;
@@ -180,8 +182,8 @@ TEST(CaptureReader, RefusesBrokenJsonNamingTheFile) {
   int index = 0;
   for (const auto& [name, bytes] : cases) {
     const std::string path = write(dir, "case" + std::to_string(index++) + ".json", bytes);
-    const Outcome dom = outcome([&] { return oris::read_capture(path); });
-    const Outcome streamed = outcome([&] { return oris::read_capture_streamed(path); });
+    const Outcome dom = outcome([&] { return oris::importer::read_capture(path); });
+    const Outcome streamed = outcome([&] { return oris::importer::read_capture_streamed(path); });
     ASSERT_TRUE(dom.error) << name;
     ASSERT_TRUE(streamed.error) << name << ": the streaming reader accepted it";
     EXPECT_EQ(streamed.error->file(), path) << name;
@@ -190,15 +192,15 @@ TEST(CaptureReader, RefusesBrokenJsonNamingTheFile) {
   // A syntax error inside a frame names that frame.
   const std::string garbled = write(dir, "garbled.json", text.substr(0, second_frame) + "\"frame\": 10x02" +
                                                              text.substr(second_frame + 13));
-  const Outcome streamed = outcome([&] { return oris::read_capture_streamed(garbled); });
+  const Outcome streamed = outcome([&] { return oris::importer::read_capture_streamed(garbled); });
   ASSERT_TRUE(streamed.error);
   EXPECT_EQ(streamed.error->path(), "frames[1]") << streamed.error->what();
 }
 
 TEST(CaptureReader, RefusesAMissingFileAndAFolder) {
   const auto dir = oris::test::fresh_temp_dir("capture_reader_missing");
-  EXPECT_THROW(oris::CaptureReader((dir / "none.json").string()), oris::InputError);
-  EXPECT_THROW(oris::CaptureReader(dir.string()), oris::InputError);
+  EXPECT_THROW(oris::importer::CaptureReader((dir / "none.json").string()), oris::importer::InputError);
+  EXPECT_THROW(oris::importer::CaptureReader(dir.string()), oris::importer::InputError);
 }
 
 }  // namespace

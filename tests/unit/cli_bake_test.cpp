@@ -13,9 +13,11 @@
 #include <fstream>
 
 #include "oris/gltf/clip.h"
-#include "oris/importer/point_cache_io.h"
+#include "oris/importer/formats/point_cache_io.h"
 #include "procedural_shot.h"
 #include "run_oris.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -61,13 +63,13 @@ const Fixture& fixture() {
 }
 
 // `oris bake CLIP --node actor --pc2 OUT` plus `extra`; returns the cache (after asserting success).
-oris::PointCache bake(const fs::path& clip, const std::string& name, const std::vector<std::string>& extra = {}) {
+oris::importer::PointCache bake(const fs::path& clip, const std::string& name, const std::vector<std::string>& extra = {}) {
   const fs::path out = fixture().shot.dir / (name + ".baked.pc2");
   std::vector<std::string> args = {"bake", clip.string(), "--node", "actor", "--pc2", out.string()};
   args.insert(args.end(), extra.begin(), extra.end());
   const auto run = run_oris(args);
   EXPECT_EQ(run.exit_code, 0) << run.err;
-  return oris::read_point_cache(out.string());
+  return oris::importer::read_point_cache(out.string());
 }
 
 TEST(CliBake, DefaultClipMatchesTheUncompressedSolveWithinTheTolerance) {
@@ -78,8 +80,8 @@ TEST(CliBake, DefaultClipMatchesTheUncompressedSolveWithinTheTolerance) {
   EXPECT_TRUE(clip.correctives->deltas.empty());
   EXPECT_FALSE(clip.correctives->stream.empty());
 
-  const oris::PointCache solved = oris::read_point_cache(f.compressed.pc2.string());
-  const oris::PointCache baked = bake(f.compressed.clip, "default");
+  const oris::importer::PointCache solved = oris::importer::read_point_cache(f.compressed.pc2.string());
+  const oris::importer::PointCache baked = bake(f.compressed.clip, "default");
   EXPECT_EQ(baked.start_frame, static_cast<float>(kFirstFrame));
   EXPECT_EQ(baked.sample_count, kFrames);
   const double error_m = max_vertex_distance_m(baked, solved);
@@ -98,8 +100,8 @@ TEST(CliBake, PortableMorphTargetsMatchTheSolveWithinThePortableTolerance) {
   const oris::gltf::Clip clip = oris::gltf::read_clip(f.compressed.clip.string());
   ASSERT_TRUE(clip.portable.has_value());
   EXPECT_GE(clip.portable->target_deltas.size(), 1u);
-  const oris::PointCache baked = bake(f.compressed.clip, "portable", {"--portable"});
-  const double error_m = max_vertex_distance_m(baked, oris::read_point_cache(f.compressed.pc2.string()));
+  const oris::importer::PointCache baked = bake(f.compressed.clip, "portable", {"--portable"});
+  const double error_m = max_vertex_distance_m(baked, oris::importer::read_point_cache(f.compressed.pc2.string()));
   std::printf("bake --portable vs oris solve --pc2: max %.6f mm (tolerance %.3f mm)\n", error_m * 1e3,
               kPortableToleranceMm);
   EXPECT_LE(error_m, kPortableToleranceMm * 1e-3 + kFloatSlackM);
@@ -112,7 +114,7 @@ TEST(CliBake, RawClipBakesToTheSolveToFloatPrecision) {
   EXPECT_EQ(clip.correctives->codec, oris::gltf::CorrectiveCodec::kRaw);
   // --pc2 is the uncompressed solve whatever the codec.
   EXPECT_EQ(oris::test::slurp(f.raw.pc2), oris::test::slurp(f.compressed.pc2));
-  const double error_m = max_vertex_distance_m(bake(f.raw.clip, "raw"), oris::read_point_cache(f.raw.pc2.string()));
+  const double error_m = max_vertex_distance_m(bake(f.raw.clip, "raw"), oris::importer::read_point_cache(f.raw.pc2.string()));
   std::printf("bake of the raw clip vs oris solve --pc2: max %.3g m\n", error_m);
   EXPECT_LE(error_m, 1e-6);
 }
@@ -120,7 +122,7 @@ TEST(CliBake, RawClipBakesToTheSolveToFloatPrecision) {
 TEST(CliBake, NoCorrectivesIsTheBlendshapeSum) {
   const Fixture& f = fixture();
   const oris::gltf::Clip clip = oris::gltf::read_clip(f.compressed.clip.string());
-  const oris::PointCache baked = bake(f.compressed.clip, "nocorr", {"--no-correctives"});
+  const oris::importer::PointCache baked = bake(f.compressed.clip, "nocorr", {"--no-correctives"});
   ASSERT_EQ(baked.sample_count, kFrames);
   ASSERT_EQ(static_cast<size_t>(baked.point_count), clip.mesh.vertex_count());
   const size_t targets = clip.mesh.target_count();
@@ -210,7 +212,7 @@ TEST(CliBake, MuteAndFadedReplaceGiveTheHandComputedWeights) {
       {"name": "brow raise", "overrides": [
         {"target": "browInnerUp", "mode": "replace", "value": 0.9, "amount": 0.5, "frames": [42, 46], "fade": [2, 2]}]}
     ]})");
-  const oris::PointCache baked = bake(f.raw.clip, "mute_fade", {"--overrides", overrides.string()});
+  const oris::importer::PointCache baked = bake(f.raw.clip, "mute_fade", {"--overrides", overrides.string()});
   ASSERT_EQ(baked.sample_count, kFrames);
   // formats.md: frames [42, 46] inclusive, fading in and out over 2 frames: no override before 42 and after
   // 46, 1/3 and 2/3 of it on the two fade frames at each end, all of it on frame 44.
@@ -241,9 +243,9 @@ TEST(CliBake, CorrectiveAmountScalesTheCorrectiveAndZeroIsNoCorrectives) {
       "corrective_amount": 0.0, "layers": []})");
   const fs::path half = write_overrides_file("amount_half", R"({"format": "oris.overrides", "version": 1,
       "corrective_amount": 0.5, "layers": []})");
-  const oris::PointCache off = bake(f.raw.clip, "amount_nocorr", {"--no-correctives"});
-  const oris::PointCache at_zero = bake(f.raw.clip, "amount0", {"--overrides", zero.string()});
-  const oris::PointCache at_half = bake(f.raw.clip, "amount_half", {"--overrides", half.string()});
+  const oris::importer::PointCache off = bake(f.raw.clip, "amount_nocorr", {"--no-correctives"});
+  const oris::importer::PointCache at_zero = bake(f.raw.clip, "amount0", {"--overrides", zero.string()});
+  const oris::importer::PointCache at_half = bake(f.raw.clip, "amount_half", {"--overrides", half.string()});
   EXPECT_EQ(max_vertex_distance_m(at_zero, off), 0.0);
   const size_t targets = clip.mesh.target_count();
   double worst = 0.0;

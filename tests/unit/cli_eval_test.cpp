@@ -3,18 +3,20 @@
 
 #include <nlohmann/json.hpp>
 
-#include "oris/importer/point_cache_io.h"
-#include "oris/importer/rig_description_io.h"
+#include "oris/importer/formats/point_cache_io.h"
+#include "oris/importer/formats/rig_description_io.h"
 #include "oris/render/png.h"
 #include "run_oris.h"
+
+using namespace oris::importer;
 
 namespace {
 
 namespace fs = std::filesystem;
 
 // Three points; truth at the origin; solved moves point 2 by `offset_m` metres along x on frame 1.
-oris::PointCache cache(double offset_m) {
-  oris::PointCache c;
+oris::importer::PointCache cache(double offset_m) {
+  oris::importer::PointCache c;
   c.point_count = 3;
   c.sample_count = 2;
   c.start_frame = 1001;
@@ -33,17 +35,17 @@ EvalFiles write_inputs(const std::string& name, int solved_points = 3) {
   f.rig = f.dir / "r.rig.json";
   f.truth = f.dir / "truth.pc2";
   f.solved = f.dir / "solved.pc2";
-  oris::RigDescription desc;
+  oris::importer::RigDescription desc;
   desc.mesh = "r.glb";
   desc.regions = {{"face", {0, 1, 2}}, {"mouth", {2}}, {"eyes", {0}}};
-  oris::write_rig_description(desc, f.rig.string());
-  oris::write_point_cache(cache(0.0), f.truth.string());
-  oris::PointCache solved = cache(0.004);  // 4 mm
+  oris::importer::write_rig_description(desc, f.rig.string());
+  oris::importer::write_point_cache(cache(0.0), f.truth.string());
+  oris::importer::PointCache solved = cache(0.004);  // 4 mm
   if (solved_points != 3) {
     solved.point_count = solved_points;
     solved.positions.assign(static_cast<size_t>(solved_points) * 3 * 2, 0.0f);
   }
-  oris::write_point_cache(solved, f.solved.string());
+  oris::importer::write_point_cache(solved, f.solved.string());
   return f;
 }
 

@@ -9,8 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include "oris/gltf/clip.h"
-#include "oris/importer/corrective_encoder.h"
+#include "oris/importer/codec/corrective_encoder.h"
 #include "run_oris.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -247,10 +249,10 @@ TEST(CliMerge, ByDefaultReencodesWithinTheTolerancesWithPortableTargets) {
 TEST(CliMerge, CompressedChunksAreDecodedAndJoined) {
   const Chunks k = write_chunks("merge_compressed");
   Clip middle = chunk_of(whole_clip(), 1005, 4);
-  oris::CorrectiveEncodeOptions options;
+  oris::importer::CorrectiveEncodeOptions options;
   options.tolerance_mm = 0.05;
-  const oris::EncodedCorrectives encoded =
-      oris::encode_correctives(middle.correctives->vertices, middle.frame_count, middle.correctives->deltas, options);
+  const oris::importer::EncodedCorrectives encoded =
+      oris::importer::encode_correctives(middle.correctives->vertices, middle.frame_count, middle.correctives->deltas, options);
   middle.correctives->codec = oris::gltf::CorrectiveCodec::kPcaResidual;
   middle.correctives->stream = encoded.stream;
   middle.correctives->tolerance_mm = 0.05;

@@ -12,12 +12,14 @@
 #include <fstream>
 
 #include "oris/gltf/clip.h"
-#include "oris/importer/capture_io.h"
-#include "oris/importer/rig_gltf_mesh.h"
+#include "oris/importer/formats/capture_io.h"
+#include "oris/importer/formats/rig_gltf_io.h"
 #include "oris/render/png.h"
 #include "procedural_setup.h"
 #include "procedural_shot.h"
 #include "run_oris.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -36,7 +38,7 @@ const Files& files() {
     k.dir = oris::test::fresh_temp_dir("cli_render");
     const oris::test::ProceduralSetup& s = oris::test::procedural_setup();
     oris::gltf::Clip clip;
-    clip.mesh = oris::rig_gltf_mesh(s.rig, s.rig.unit_m, "actor", "procedural");
+    clip.mesh = oris::importer::rig_gltf_mesh(s.rig, s.rig.unit_m, "actor", "procedural");
     clip.mesh.unit_m = 1.0;
     clip.fps = 30;
     clip.time_origin_frame = kFirst;
@@ -56,7 +58,7 @@ const Files& files() {
     k.clip = k.dir / "clip.glb";
     std::ofstream(k.clip, std::ios::binary) << oris::gltf::encode_clip_glb(clip);
     k.cameras = k.dir / "helmet.cameras.json";
-    oris::write_cameras(s.cameras, k.cameras.string());
+    oris::importer::write_cameras(s.cameras, k.cameras.string());
     k.overrides = k.dir / "mute_jaw.overrides.json";
     std::ofstream(k.overrides) << R"({"format": "oris.overrides", "version": 1, "layers": [
       {"name": "no jaw", "overrides": [{"target": "jawOpen", "mode": "mute"}]}]})";

@@ -13,9 +13,11 @@
 
 #include "oris/gltf/clip.h"
 #include "oris/gltf/gltf_mesh.h"
-#include "oris/importer/point_cache_io.h"
+#include "oris/importer/formats/point_cache_io.h"
 #include "procedural_shot.h"
 #include "run_oris.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -84,17 +86,17 @@ fs::path retarget(const fs::path& clip, const fs::path& creature, const std::str
   return out;
 }
 
-oris::PointCache bake(const fs::path& clip, const std::string& node) {
+oris::importer::PointCache bake(const fs::path& clip, const std::string& node) {
   const fs::path out = fixture().shot.dir / (clip.stem().string() + "." + node + ".pc2");
   const auto run = run_oris({"bake", clip.string(), "--node", node, "--pc2", out.string(), "--quiet"});
   EXPECT_EQ(run.exit_code, 0) << run.err;
-  return oris::read_point_cache(out.string());
+  return oris::importer::read_point_cache(out.string());
 }
 
 TEST(CliRetarget, OntoTheActorItselfReproducesTheActorsBakeRaw) {
   const Fixture& f = fixture();
   const fs::path self = retarget(f.raw_clip, f.actor_glb, "self_raw", {"--no-lip-sync"});
-  const oris::PointCache actor = bake(self, "actor"), creature = bake(self, "creature");
+  const oris::importer::PointCache actor = bake(self, "actor"), creature = bake(self, "creature");
   ASSERT_EQ(actor.sample_count, kFrames);
   EXPECT_LT(max_vertex_distance_m(creature, actor), 1e-5);
   // The actor node is the input clip's.
@@ -130,12 +132,12 @@ TEST(CliRetarget, CompressedClipRetargetsWithinTheActorsTolerance) {
 TEST(CliRetarget, TheWideMouthCreaturePlaysAndDiffersFromTheActor) {
   const Fixture& f = fixture();
   const fs::path out = retarget(f.raw_clip, creature_glb(), "creature_clip");
-  const oris::PointCache actor = bake(out, "actor"), creature = bake(out, "creature");
+  const oris::importer::PointCache actor = bake(out, "actor"), creature = bake(out, "creature");
   ASSERT_EQ(creature.sample_count, kFrames);
   EXPECT_EQ(creature.start_frame, float(kFirstFrame));
   EXPECT_GT(max_vertex_distance_m(creature, actor), 2e-3);  // the mouth is 1.6x wider, with a snout
   // It moves as the actor does: its largest change from the first frame is comparable to the actor's.
-  const auto moved = [](const oris::PointCache& c) {
+  const auto moved = [](const oris::importer::PointCache& c) {
     double most = 0.0;
     const size_t floats = size_t(c.point_count) * 3;
     for (size_t s = 1; s < size_t(c.sample_count); ++s)

@@ -6,10 +6,13 @@
 #include <filesystem>
 #include <string>
 
-#include "oris/importer/input_error.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/rig_io.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/formats/load_rig.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/formats/rig_gltf_io.h"
 #include "run_oris.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -35,7 +38,7 @@ ActorFiles make_procedural_actor(const std::string& name) {
   return a;
 }
 
-double corner_distance(const oris::Vertices& V, const oris::RigDescription& desc, size_t candidate) {
+double corner_distance(const oris::importer::Vertices& V, const oris::importer::RigDescription& desc, size_t candidate) {
   const std::vector<int>& chain = desc.contours.at("lip_upper").candidates.at(candidate).vertices;
   return (V.row(chain.front()) - V.row(chain.back())).norm();
 }
@@ -55,9 +58,9 @@ TEST(CliRigCreature, WideMouthCreatureOfTheProceduralRig) {
   EXPECT_TRUE(slurp(first) == slurp(second)) << "two runs, identical bytes";
   EXPECT_TRUE(slurp(first_dir / "creature.rig.json") == slurp(second_dir / "creature.rig.json"));
 
-  const oris::BlendshapeRig actor = oris::load_rig_gltf(actor_files.glb);
-  const oris::RigDescription actor_desc = oris::read_rig_description(actor_files.desc);
-  const oris::LoadedRig creature = oris::load_rig((first_dir / "creature.rig.json").string());
+  const oris::importer::BlendshapeRig actor = oris::importer::load_rig_gltf(actor_files.glb);
+  const oris::importer::RigDescription actor_desc = oris::importer::read_rig_description(actor_files.desc);
+  const oris::importer::LoadedRig creature = oris::importer::load_rig((first_dir / "creature.rig.json").string());
   ASSERT_EQ(creature.rig.vertex_count(), actor.vertex_count());
   EXPECT_EQ(creature.rig.triangles, actor.triangles);
   EXPECT_EQ(creature.rig.shape_names, actor.shape_names);
@@ -69,7 +72,7 @@ TEST(CliRigCreature, WideMouthCreatureOfTheProceduralRig) {
                        corner_distance(actor.neutral, actor_desc, kProceduralLipEdgeCandidate);
   EXPECT_GE(ratio, 1.5);
   EXPECT_LE(ratio, 1.7);
-  RecordProperty("mouth_corner_ratio", oris::message_number(ratio));
+  RecordProperty("mouth_corner_ratio", oris::importer::message_number(ratio));
   for (size_t c = 0; c < actor_desc.contours.at("lip_upper").candidates.size(); ++c) {  // every lip line
     const double r =
         corner_distance(creature.rig.neutral, creature.description, c) / corner_distance(actor.neutral, actor_desc, c);
@@ -87,8 +90,8 @@ TEST(CliRigCreature, WideMouthCreatureOfTheProceduralRig) {
 
   // Finite shapes that move where and about as much as the actor's.
   for (int s = 0; s < actor.shape_count(); ++s) {
-    const oris::Vertices& a = actor.deltas[static_cast<size_t>(s)];
-    const oris::Vertices& c = creature.rig.deltas[static_cast<size_t>(s)];
+    const oris::importer::Vertices& a = actor.deltas[static_cast<size_t>(s)];
+    const oris::importer::Vertices& c = creature.rig.deltas[static_cast<size_t>(s)];
     ASSERT_TRUE(c.allFinite()) << actor.shape_names[static_cast<size_t>(s)];
     const double actor_max = a.rowwise().norm().maxCoeff(), creature_max = c.rowwise().norm().maxCoeff();
     EXPECT_LE(creature_max, 2.5 * actor_max + 1e-4) << actor.shape_names[static_cast<size_t>(s)];

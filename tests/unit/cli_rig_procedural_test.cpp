@@ -5,10 +5,12 @@
 #include <filesystem>
 #include <string>
 
-#include "oris/importer/procedural_face.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/rig_io.h"
+#include "oris/importer/rig/procedural_face.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/formats/rig_gltf_io.h"
 #include "run_oris.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -21,8 +23,8 @@ TEST(CliRigProcedural, WritesTheProceduralFaceAndItsDescription) {
   ASSERT_EQ(made.exit_code, 0) << made.err;
   ASSERT_TRUE(std::filesystem::exists(glb));
 
-  const oris::BlendshapeRig expected = oris::make_procedural_face();
-  const oris::BlendshapeRig loaded = oris::load_rig_gltf(glb);
+  const oris::importer::BlendshapeRig expected = oris::importer::make_procedural_face();
+  const oris::importer::BlendshapeRig loaded = oris::importer::load_rig_gltf(glb);
   ASSERT_EQ(loaded.vertex_count(), expected.vertex_count());
   EXPECT_EQ(loaded.shape_names, expected.shape_names);
   EXPECT_EQ(loaded.triangles.rows(), expected.triangles.rows());
@@ -33,8 +35,8 @@ TEST(CliRigProcedural, WritesTheProceduralFaceAndItsDescription) {
 
   const auto annotated = run_oris({"rig", "annotate", glb, "--preset", "procedural", "--out", desc_path});
   ASSERT_EQ(annotated.exit_code, 0) << annotated.err;
-  const oris::RigDescription desc = oris::read_rig_description(desc_path);
-  const oris::RigDescription direct = oris::annotate_procedural(expected);
+  const oris::importer::RigDescription desc = oris::importer::read_rig_description(desc_path);
+  const oris::importer::RigDescription direct = oris::importer::annotate_procedural(expected);
   EXPECT_EQ(desc.markers.size(), direct.markers.size());
   EXPECT_EQ(desc.contours.size(), 6u);
   EXPECT_EQ(desc.eyes.size(), 2u);
@@ -45,10 +47,10 @@ TEST(CliRigProcedural, WritesTheProceduralFaceAndItsDescription) {
 
 TEST(CliRigProcedural, AnnotateRejectsAnotherRig) {
   const auto dir = oris::test::fresh_temp_dir("rig_procedural_other");
-  oris::BlendshapeRig other = oris::make_procedural_face();
+  oris::importer::BlendshapeRig other = oris::importer::make_procedural_face();
   other.neutral(10, 0) += 0.5;
   const std::string glb = (dir / "other.glb").string(), out = (dir / "other.rig.json").string();
-  oris::save_rig_glb(other, glb);
+  oris::importer::save_rig_glb(other, glb);
   const auto run = run_oris({"rig", "annotate", glb, "--preset", "procedural", "--out", out});
   EXPECT_EQ(run.exit_code, 1) << run.err;
   EXPECT_NE(run.err.find("procedural"), std::string::npos) << run.err;

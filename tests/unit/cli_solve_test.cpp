@@ -13,11 +13,13 @@
 #include <set>
 
 #include "oris/gltf/clip.h"
-#include "oris/importer/capture_io.h"
-#include "oris/importer/point_cache_io.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/weights_csv_io.h"
+#include "oris/importer/formats/capture_io.h"
+#include "oris/importer/formats/point_cache_io.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/formats/weights_csv_io.h"
 #include "run_oris.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -131,7 +133,7 @@ const std::array<std::string, 6> kKinds = {"markers_px", "lip_curves_px", "lid_c
                                            "lids_3d_mm", "bundles_mm",    "holdout_px"};
 
 // Column `name` of a weights table.
-Eigen::VectorXd column(const oris::WeightsTable& t, const std::string& name) {
+Eigen::VectorXd column(const oris::importer::WeightsTable& t, const std::string& name) {
   const auto it = std::find(t.names.begin(), t.names.end(), name);
   EXPECT_NE(it, t.names.end()) << name;
   if (it == t.names.end()) return {};
@@ -140,8 +142,8 @@ Eigen::VectorXd column(const oris::WeightsTable& t, const std::string& name) {
 
 TEST(CliSolve, DefaultSolveWritesClipPc2WeightsAndReportThatAgree) {
   const Shot& s = shot();
-  const oris::Capture capture = oris::read_capture(s.capture.string());
-  const oris::RigDescription desc = oris::read_rig_description(s.rig.string());
+  const oris::importer::Capture capture = oris::importer::read_capture(s.capture.string());
+  const oris::importer::RigDescription desc = oris::importer::read_rig_description(s.rig.string());
 
   // The clip: frames and fps from the capture.
   const oris::gltf::Clip clip = oris::gltf::read_clip(whole().clip.string());
@@ -154,7 +156,7 @@ TEST(CliSolve, DefaultSolveWritesClipPc2WeightsAndReportThatAgree) {
   ASSERT_EQ(clip.weights.size(), kFrames * targets);
 
   // Its weights are the CSV's, to float precision.
-  const oris::WeightsTable csv = oris::read_weights_csv(whole().csv.string());
+  const oris::importer::WeightsTable csv = oris::importer::read_weights_csv(whole().csv.string());
   EXPECT_EQ(csv.names, clip.mesh.target_names);
   ASSERT_EQ(csv.frames.size(), static_cast<size_t>(kFrames));
   for (int f = 0; f < kFrames; ++f) {
@@ -188,7 +190,7 @@ TEST(CliSolve, DefaultSolveWritesClipPc2WeightsAndReportThatAgree) {
   // The PC2: one sample per frame from the first frame, each the clip's mesh at that frame (neutral +
   // weighted targets + corrective), in metres: the uncompressed solve, so within the codec's tolerance
   // of the clip's decoded corrective on every vertex.
-  const oris::PointCache pc2 = oris::read_point_cache(whole().pc2.string());
+  const oris::importer::PointCache pc2 = oris::importer::read_point_cache(whole().pc2.string());
   EXPECT_EQ(pc2.start_frame, static_cast<float>(kFirstFrame));
   ASSERT_EQ(pc2.sample_count, kFrames);
   ASSERT_EQ(pc2.point_count, static_cast<int>(vertices));
@@ -216,7 +218,7 @@ TEST(CliSolve, DefaultSolveWritesClipPc2WeightsAndReportThatAgree) {
   EXPECT_EQ(report["frame_count"], kFrames);
   EXPECT_TRUE(report["carried_frames"].empty());
   std::set<std::string> cameras;
-  for (const oris::Camera& c : capture.cameras) cameras.insert(c.name);
+  for (const oris::importer::Camera& c : capture.cameras) cameras.insert(c.name);
   ASSERT_EQ(report["frames"].size(), static_cast<size_t>(kFrames));
   for (int f = 0; f < kFrames; ++f) {
     const Json& frame = report["frames"][static_cast<size_t>(f)];
@@ -276,8 +278,8 @@ TEST(CliSolve, ChunksMergedOutOfOrderEqualTheWholeRun) {
     const oris::gltf::Clip chunk = oris::gltf::read_clip(out.clip.string());
     EXPECT_EQ(chunk.start_frame, kFirstFrame + 4 * static_cast<int>(i));
     EXPECT_EQ(chunk.frame_count, 4);
-    EXPECT_EQ(oris::read_point_cache(out.pc2.string()).sample_count, 4);
-    EXPECT_EQ(oris::read_point_cache(out.pc2.string()).start_frame, static_cast<float>(chunk.start_frame));
+    EXPECT_EQ(oris::importer::read_point_cache(out.pc2.string()).sample_count, 4);
+    EXPECT_EQ(oris::importer::read_point_cache(out.pc2.string()).start_frame, static_cast<float>(chunk.start_frame));
     EXPECT_EQ(read_json(out.report)["frames"].size(), 4u);
     // The default pre-roll (10) reaches back to the capture's first frame at most.
     EXPECT_EQ(Json::parse(chunk.provenance_json)["pre_roll"], 4 * static_cast<int>(i)) << ranges[i];
@@ -408,17 +410,17 @@ TEST(CliSolve, NoContoursReportsNoContourChoices) {
 TEST(CliSolve, ExcludedShapesStayZero) {
   const Shot& s = shot();
   // The two shapes the scripted frames use most (mouthSmile_L/_R), read from the synthetic truth.
-  const oris::WeightsTable truth = oris::read_weights_csv((s.capture.parent_path() / "truth_weights.csv").string());
+  const oris::importer::WeightsTable truth = oris::importer::read_weights_csv((s.capture.parent_path() / "truth_weights.csv").string());
   EXPECT_GT(column(truth, "mouthSmile_L").maxCoeff(), 0.3);
   EXPECT_GT(column(truth, "mouthSmile_R").maxCoeff(), 0.3);
-  const oris::WeightsTable whole_csv = oris::read_weights_csv(whole().csv.string());
+  const oris::importer::WeightsTable whole_csv = oris::importer::read_weights_csv(whole().csv.string());
   EXPECT_GT(column(whole_csv, "mouthSmile_L").cwiseAbs().maxCoeff(), 0.1);  // solved without the flag
   EXPECT_GT(column(whole_csv, "mouthSmile_R").cwiseAbs().maxCoeff(), 0.1);
 
   const SolveFiles out = files_in(s.dir / "exclude");
   const auto run = solve(s.rig, s.capture, out, {"--exclude-shapes", "mouthSmile_L,mouthSmile_R", "--no-correctives"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const oris::WeightsTable t = oris::read_weights_csv(out.csv.string());
+  const oris::importer::WeightsTable t = oris::importer::read_weights_csv(out.csv.string());
   EXPECT_EQ(t.names, whole_csv.names);  // the columns stay
   for (const char* name : {"mouthSmile_L", "mouthSmile_R"}) {
     const Eigen::VectorXd c = column(t, name);
@@ -439,9 +441,9 @@ TEST(CliSolve, HoldoutMarkersAreMeasuredNotUsed) {
   EXPECT_GT(report["residuals"]["final"]["holdout_px"]["count"].get<int>(), 0);
   const Json names = report["provenance"]["options"]["holdout_markers"];
   ASSERT_EQ(names.size(), 5u);
-  const oris::RigDescription desc = oris::read_rig_description(s.rig.string());
+  const oris::importer::RigDescription desc = oris::importer::read_rig_description(s.rig.string());
   std::set<std::string> rig_markers, held;
-  for (const oris::MarkerPoint& m : desc.markers) rig_markers.insert(m.name);
+  for (const oris::importer::MarkerPoint& m : desc.markers) rig_markers.insert(m.name);
   for (const Json& n : names) {
     EXPECT_TRUE(rig_markers.count(n.get<std::string>())) << n;
     held.insert(n.get<std::string>());
@@ -501,7 +503,7 @@ TEST(CliSolve, FrameWithNothingTrackedCarriesThePreviousResult) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const Json report = read_json(out.report);
   EXPECT_EQ(report["carried_frames"], Json::array({kEmptied}));
-  const oris::WeightsTable t = oris::read_weights_csv(out.csv.string());
+  const oris::importer::WeightsTable t = oris::importer::read_weights_csv(out.csv.string());
   ASSERT_EQ(t.frames.size(), static_cast<size_t>(kFrames));
   const Eigen::Index row = kEmptied - kFirstFrame;
   ASSERT_EQ(t.frames[static_cast<size_t>(row)], kEmptied);
@@ -568,7 +570,7 @@ TEST(CliSolve, DemoWritesTheSolveAndItsMetrics) {
   }
   const oris::gltf::Clip clip = oris::gltf::read_clip((dir / "performance.glb").string());
   EXPECT_EQ(clip.frame_count, 90);
-  EXPECT_EQ(oris::read_point_cache((dir / "solved.pc2").string()).sample_count, 90);
+  EXPECT_EQ(oris::importer::read_point_cache((dir / "solved.pc2").string()).sample_count, 90);
   EXPECT_EQ(read_json(dir / "solve-report.json")["format"], "oris.solve_report");
   const Json metrics = read_json(dir / "metrics.json");
   ASSERT_TRUE(metrics["regions"].contains("face")) << metrics.dump();
@@ -584,7 +586,7 @@ TEST(CliSolve, DemoWritesTheSolveAndItsMetrics) {
   EXPECT_EQ(both.node(1).node_name, "creature");
   EXPECT_EQ(both.node(1).weights, clip.weights);
   EXPECT_NE(both.node(1).mesh.positions, clip.mesh.positions);
-  EXPECT_EQ(oris::read_point_cache((dir / "creature-baked.pc2").string()).sample_count, 90);
+  EXPECT_EQ(oris::importer::read_point_cache((dir / "creature-baked.pc2").string()).sample_count, 90);
   // The renders: actor and creature differ, the speech frame differs from the smile, and the
   // override changes the picture.
   for (const char* node : {"actor", "creature"})

@@ -1,7 +1,7 @@
 // encode_correctives (corrective_encoder.h) on synthetic correctives of known structure: a rank-3 field
 // on part of 2,000 vertices, sparse spikes and small noise, 60 frames. Errors are measured here, by
 // decoding the stream with CorrectiveStream and by evaluating the portable targets, against the input.
-#include "oris/importer/corrective_encoder.h"
+#include "oris/importer/codec/corrective_encoder.h"
 
 #include <gtest/gtest.h>
 
@@ -16,12 +16,14 @@
 
 #include "oris/corrective_stream.h"
 
+using namespace oris::importer;
+
 namespace {
 
-using oris::CorrectiveEncodeOptions;
+using oris::importer::CorrectiveEncodeOptions;
 using oris::CorrectiveStream;
-using oris::encode_correctives;
-using oris::EncodedCorrectives;
+using oris::importer::encode_correctives;
+using oris::importer::EncodedCorrectives;
 
 struct SyntheticShot {
   std::vector<uint32_t> vertices;  // C mesh indices (3i + 1: increasing, not contiguous)
@@ -108,7 +110,7 @@ double decoded_max_error_mm(const SyntheticShot& s, const EncodedCorrectives& e)
 
 // Evaluates the portable targets in double (offset + sum_k weight_k target_k on K, zero elsewhere):
 // the max per-vertex error against the input over every frame and all C vertices, mm.
-double portable_max_error_mm(const SyntheticShot& s, const oris::PortableCorrectiveTargets& p) {
+double portable_max_error_mm(const SyntheticShot& s, const oris::importer::PortableCorrectiveTargets& p) {
   const size_t count = s.vertices.size();
   const size_t targets = p.deltas.size();
   std::vector<int> slot(count, -1);  // corrective vertex -> row in the targets
@@ -187,7 +189,7 @@ TEST(CorrectiveEncoder, PortableTargetsMeetTheirToleranceWithWeightsInZeroOne) {
   const SyntheticShot s = synthetic_shot(true, true);
   CorrectiveEncodeOptions options;
   const EncodedCorrectives e = encode_correctives(s.vertices, s.frames, s.deltas, options);
-  const oris::PortableCorrectiveTargets& p = e.portable;
+  const oris::importer::PortableCorrectiveTargets& p = e.portable;
   ASSERT_GE(p.deltas.size(), 1u);
   const size_t targets = p.deltas.size();
   // The field (rank 3) and the spikes (one rank each) span the data up to the noise.

@@ -18,9 +18,11 @@
 #include <vector>
 
 #include "oris/corrective_stream.h"
-#include "oris/importer/corrective_encoder.h"
-#include "oris/importer/corrective_frames.h"
+#include "oris/importer/codec/corrective_encoder.h"
+#include "oris/importer/codec/corrective_frames.h"
 #include "temp_dir.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -51,7 +53,7 @@ TEST(CorrectiveLongShot, SpilledFramesEncodeToTheSameBytesAsFramesInMemory) {
   const auto dir = oris::test::fresh_temp_dir("corrective_spill_same");
   for (const int frames : {1, 40, 1100}) {  // 1100: past the 1,024-frame basis sample
     std::vector<float> deltas, frame;
-    oris::CorrectiveSpillFile spill((dir / "out.glb").string(), kVertices * 3);
+    oris::importer::CorrectiveSpillFile spill((dir / "out.glb").string(), kVertices * 3);
     for (int f = 0; f < frames; ++f) {
       synthetic_frame(f, kVertices, frame);
       deltas.insert(deltas.end(), frame.begin(), frame.end());
@@ -59,12 +61,12 @@ TEST(CorrectiveLongShot, SpilledFramesEncodeToTheSameBytesAsFramesInMemory) {
     }
     spill.flush();
     EXPECT_TRUE(std::filesystem::exists(spill.path()));
-    oris::CorrectiveEncodeOptions options;
+    oris::importer::CorrectiveEncodeOptions options;
     options.threads = 2;
     options.max_rank = 16;  // ranks 0, 8, 16 tried
     options.max_portable_rank = 16;
-    const oris::EncodedCorrectives in_memory = oris::encode_correctives(vertex_list(kVertices), frames, deltas, options);
-    const oris::EncodedCorrectives spilled = oris::encode_correctives(vertex_list(kVertices), spill, options);
+    const oris::importer::EncodedCorrectives in_memory = oris::importer::encode_correctives(vertex_list(kVertices), frames, deltas, options);
+    const oris::importer::EncodedCorrectives spilled = oris::importer::encode_correctives(vertex_list(kVertices), spill, options);
     EXPECT_EQ(spilled.stream, in_memory.stream) << frames << " frames";
     EXPECT_EQ(spilled.max_error_mm, in_memory.max_error_mm);
     EXPECT_EQ(spilled.p99_error_mm, in_memory.p99_error_mm);
@@ -84,9 +86,9 @@ TEST(CorrectiveLongShot, TheMeasuredP99IsTheExactOrderStatisticOfEveryError) {
     synthetic_frame(f, kVertices, frame);
     deltas.insert(deltas.end(), frame.begin(), frame.end());
   }
-  oris::CorrectiveEncodeOptions options;
+  oris::importer::CorrectiveEncodeOptions options;
   options.portable = false;
-  const oris::EncodedCorrectives e = oris::encode_correctives(vertex_list(kVertices), kFrames, deltas, options);
+  const oris::importer::EncodedCorrectives e = oris::importer::encode_correctives(vertex_list(kVertices), kFrames, deltas, options);
   oris::CorrectiveStream stream;
   std::string parse_error;
   ASSERT_TRUE(stream.parse(reinterpret_cast<const uint8_t*>(e.stream.data()), e.stream.size(), &parse_error))
@@ -115,18 +117,18 @@ constexpr const char* kChildDirVariable = "ORIS_ENCODE_MEMORY_DIR";  // where th
 // The child's work: spill `frames` synthetic frames and encode them; its exit status (0: done).
 int spill_and_encode(const std::filesystem::path& dir, int frames, size_t vertices) {
   try {
-    oris::CorrectiveSpillFile spill((dir / ("shot" + std::to_string(frames))).string(), vertices * 3);
+    oris::importer::CorrectiveSpillFile spill((dir / ("shot" + std::to_string(frames))).string(), vertices * 3);
     std::vector<float> frame;
     for (int f = 0; f < frames; ++f) {
       synthetic_frame(f, vertices, frame);
       spill.append(frame.data());
     }
     spill.flush();
-    oris::CorrectiveEncodeOptions options;
+    oris::importer::CorrectiveEncodeOptions options;
     options.threads = 2;
     options.max_rank = 16;  // fewer per-frame coefficients, so what grows with the shot is small
     options.max_portable_rank = 16;
-    const oris::EncodedCorrectives e = oris::encode_correctives(vertex_list(vertices), spill, options);
+    const oris::importer::EncodedCorrectives e = oris::importer::encode_correctives(vertex_list(vertices), spill, options);
     return e.stream.empty() ? 2 : 0;
   } catch (...) {
     return 3;

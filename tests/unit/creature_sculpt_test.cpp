@@ -1,13 +1,15 @@
 // The wide-mouth creature sculpt (creature_sculpt.h) on the procedural face: the mouth found from the
 // rig description, the measured corner ratio, a warp that folds no triangle, and bad descriptions.
-#include "oris/importer/creature_sculpt.h"
+#include "oris/importer/rig/creature_sculpt.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
-#include "oris/importer/input_error.h"
-#include "oris/importer/procedural_face.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/rig/procedural_face.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -16,9 +18,9 @@ namespace {
 constexpr int kLipEdgeCandidate = 3;
 
 TEST(CreatureSculpt, FindsTheProceduralMouthAtTheLipEdge) {
-  const oris::BlendshapeRig rig = oris::make_procedural_face();
-  const oris::RigDescription desc = oris::annotate_procedural(rig);
-  const oris::MouthCorners mouth = oris::find_mouth_corners(rig.neutral, desc, "face.rig.json");
+  const oris::importer::BlendshapeRig rig = oris::importer::make_procedural_face();
+  const oris::importer::RigDescription desc = oris::importer::annotate_procedural(rig);
+  const oris::importer::MouthCorners mouth = oris::importer::find_mouth_corners(rig.neutral, desc, "face.rig.json");
   EXPECT_EQ(mouth.candidate, kLipEdgeCandidate);
   const std::vector<int>& chain = desc.contours.at("lip_upper").candidates[kLipEdgeCandidate].vertices;
   EXPECT_EQ(mouth.minus_x, chain.front());
@@ -28,13 +30,13 @@ TEST(CreatureSculpt, FindsTheProceduralMouthAtTheLipEdge) {
 }
 
 TEST(CreatureSculpt, WideMouthMeetsTheRatioAndFoldsNothing) {
-  const oris::BlendshapeRig rig = oris::make_procedural_face();
-  const oris::RigDescription desc = oris::annotate_procedural(rig);
+  const oris::importer::BlendshapeRig rig = oris::importer::make_procedural_face();
+  const oris::importer::RigDescription desc = oris::importer::annotate_procedural(rig);
   for (double wanted : {1.3, 1.6}) {
-    oris::WideMouthOptions options;
+    oris::importer::WideMouthOptions options;
     options.mouth_ratio = wanted;
-    const oris::CreatureSculpt sculpt = oris::sculpt_wide_mouth(rig.neutral, desc, "face.rig.json", options);
-    const oris::MouthCorners& mouth = sculpt.actor_mouth;
+    const oris::importer::CreatureSculpt sculpt = oris::importer::sculpt_wide_mouth(rig.neutral, desc, "face.rig.json", options);
+    const oris::importer::MouthCorners& mouth = sculpt.actor_mouth;
     const double measured = (sculpt.neutral.row(mouth.plus_x) - sculpt.neutral.row(mouth.minus_x)).norm() /
                             (rig.neutral.row(mouth.plus_x) - rig.neutral.row(mouth.minus_x)).norm();
     EXPECT_NEAR(measured, wanted, 1e-6);
@@ -42,7 +44,7 @@ TEST(CreatureSculpt, WideMouthMeetsTheRatioAndFoldsNothing) {
     // No triangle turns over: each keeps its normal within 90 degrees of the actor's.
     int turned = 0;
     for (Eigen::Index t = 0; t < rig.triangles.rows(); ++t) {
-      const auto normal = [&](const oris::Vertices& V) {
+      const auto normal = [&](const oris::importer::Vertices& V) {
         const Eigen::Vector3d a = V.row(rig.triangles(t, 0)), b = V.row(rig.triangles(t, 1)),
                               c = V.row(rig.triangles(t, 2));
         return Eigen::Vector3d((b - a).cross(c - a));
@@ -58,13 +60,13 @@ TEST(CreatureSculpt, WideMouthMeetsTheRatioAndFoldsNothing) {
 }
 
 TEST(CreatureSculpt, RefusesADescriptionWithoutLips) {
-  const oris::BlendshapeRig rig = oris::make_procedural_face();
-  oris::RigDescription desc = oris::annotate_procedural(rig);
+  const oris::importer::BlendshapeRig rig = oris::importer::make_procedural_face();
+  oris::importer::RigDescription desc = oris::importer::annotate_procedural(rig);
   desc.contours.erase("lip_lower");
   try {
-    oris::sculpt_wide_mouth(rig.neutral, desc, "face.rig.json");
+    oris::importer::sculpt_wide_mouth(rig.neutral, desc, "face.rig.json");
     FAIL() << "expected InputError";
-  } catch (const oris::InputError& e) {
+  } catch (const oris::importer::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("face.rig.json"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("lip_lower"), std::string::npos) << e.what();
   }

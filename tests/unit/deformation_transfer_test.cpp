@@ -1,7 +1,7 @@
 // Deformation transfer (deformation_transfer.h) on the procedural face and on small meshes whose answer
 // is known without the code: the actor onto itself, affine and similarity maps, rotating the whole setup,
 // anchors, threads, and a mismatched topology.
-#include "oris/importer/deformation_transfer.h"
+#include "oris/importer/retarget/deformation_transfer.h"
 
 #include <gtest/gtest.h>
 
@@ -10,19 +10,21 @@
 #include <cmath>
 #include <thread>
 
-#include "oris/importer/creature_sculpt.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/procedural_face.h"
+#include "oris/importer/rig/creature_sculpt.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/rig/procedural_face.h"
+
+using namespace oris::importer;
 
 namespace {
 
-using oris::DeformationTransfer;
-using oris::Triangles;
-using oris::Vertices;
+using oris::importer::DeformationTransfer;
+using oris::importer::Triangles;
+using oris::importer::Vertices;
 
 struct ProceduralActor {
-  oris::BlendshapeRig rig = oris::make_procedural_face();
-  oris::RigDescription desc = oris::annotate_procedural(rig);
+  oris::importer::BlendshapeRig rig = oris::importer::make_procedural_face();
+  oris::importer::RigDescription desc = oris::importer::annotate_procedural(rig);
 };
 
 const ProceduralActor& procedural() {
@@ -77,7 +79,7 @@ TEST(DeformationTransfer, TheActorOntoItselfReproducesEveryProceduralShape) {
     worst = std::max(worst, error);
     EXPECT_LT(error, tolerance) << rig.shape_names[static_cast<size_t>(s)];
   }
-  RecordProperty("worst_self_retarget_error_m", oris::message_number(worst * rig.unit_m));
+  RecordProperty("worst_self_retarget_error_m", oris::importer::message_number(worst * rig.unit_m));
 }
 
 TEST(DeformationTransfer, AnAffineMapOfAFlatActorIsTheSameMapOfAFlatCreature) {
@@ -101,7 +103,7 @@ TEST(DeformationTransfer, AnAffineMapOfAFlatActorIsTheSameMapOfAFlatCreature) {
 TEST(DeformationTransfer, AScaledRotationOfTheActorIsTheSameOnTheCreature) {
   // A similarity s R maps Sumner-Popovic's fourth vertex too, so every gradient is s R.
   const auto& [rig, desc] = procedural();
-  const oris::CreatureSculpt creature = oris::sculpt_wide_mouth(rig.neutral, desc, "procedural");
+  const oris::importer::CreatureSculpt creature = oris::importer::sculpt_wide_mouth(rig.neutral, desc, "procedural");
   const Eigen::Matrix3d M =
       1.2 * Eigen::AngleAxisd(0.4, Eigen::Vector3d(1.0, 2.0, -0.5).normalized()).toRotationMatrix();
   const Vertices actor_pose = (rig.neutral * M.transpose()).rowwise() + Eigen::RowVector3d(1.0, -2.0, 3.0);
@@ -115,7 +117,7 @@ TEST(DeformationTransfer, RotatingActorAndCreatureTogetherRotatesTheTransferredS
   // shapes do, but moving the actor and the creature by the same rotation (each with any translation)
   // rotates every transferred shape. The anchors' displacements rotate with the actor's.
   const auto& [rig, desc] = procedural();
-  const oris::CreatureSculpt creature = oris::sculpt_wide_mouth(rig.neutral, desc, "procedural");
+  const oris::importer::CreatureSculpt creature = oris::importer::sculpt_wide_mouth(rig.neutral, desc, "procedural");
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.9, Eigen::Vector3d(0.3, -1.0, 0.4).normalized()).toRotationMatrix();
   const auto moved = [&](const Vertices& v, const Eigen::RowVector3d& t) -> Vertices {
     return (v * R.transpose()).rowwise() + t;
@@ -136,7 +138,7 @@ TEST(DeformationTransfer, RotatingActorAndCreatureTogetherRotatesTheTransferredS
 
 TEST(DeformationTransfer, AnchorsFollowTheActorsDisplacement) {
   const auto& [rig, desc] = procedural();
-  const oris::CreatureSculpt creature = oris::sculpt_wide_mouth(rig.neutral, desc, "procedural");
+  const oris::importer::CreatureSculpt creature = oris::importer::sculpt_wide_mouth(rig.neutral, desc, "procedural");
   const std::vector<int> anchors = {desc.fixed_vertices[0], desc.fixed_vertices[5]};
   const DeformationTransfer transfer(rig.neutral, creature.neutral, rig.triangles, anchors);
   const Vertices actor_pose = rig.neutral + rig.deltas[static_cast<size_t>(rig.find_shape("jawOpen"))];
@@ -152,7 +154,7 @@ TEST(DeformationTransfer, AnchorsFollowTheActorsDisplacement) {
 
 TEST(DeformationTransfer, ConcurrentTransfersAgreeWithOneThread) {
   const auto& [rig, desc] = procedural();
-  const oris::CreatureSculpt creature = oris::sculpt_wide_mouth(rig.neutral, desc, "procedural");
+  const oris::importer::CreatureSculpt creature = oris::importer::sculpt_wide_mouth(rig.neutral, desc, "procedural");
   const DeformationTransfer transfer(rig.neutral, creature.neutral, rig.triangles, desc.fixed_vertices);
   const int shapes = 8;
   std::vector<Vertices> alone(shapes), together(shapes);
@@ -171,13 +173,13 @@ TEST(DeformationTransfer, AMismatchedTopologyIsRefusedNamingBothFiles) {
   const auto message_of = [](const auto& call) -> std::string {
     try {
       call();
-    } catch (const oris::InputError& e) {
+    } catch (const oris::importer::InputError& e) {
       return e.what();
     }
     return "";
   };
   const std::string by_count = message_of([&] {
-    oris::require_shared_topology(static_cast<int>(grid.vertices.rows()), grid.triangles, "actor.glb",
+    oris::importer::require_shared_topology(static_cast<int>(grid.vertices.rows()), grid.triangles, "actor.glb",
                                   static_cast<int>(other.vertices.rows()), other.triangles, "creature.glb");
   });
   EXPECT_NE(by_count.find("actor.glb"), std::string::npos) << by_count;
@@ -187,7 +189,7 @@ TEST(DeformationTransfer, AMismatchedTopologyIsRefusedNamingBothFiles) {
   Triangles flipped = grid.triangles;
   std::swap(flipped(5, 1), flipped(5, 2));
   const std::string by_triangle = message_of([&] {
-    oris::require_shared_topology(static_cast<int>(grid.vertices.rows()), grid.triangles, "actor.glb",
+    oris::importer::require_shared_topology(static_cast<int>(grid.vertices.rows()), grid.triangles, "actor.glb",
                                   static_cast<int>(grid.vertices.rows()), flipped, "creature.glb");
   });
   EXPECT_NE(by_triangle.find("actor.glb"), std::string::npos) << by_triangle;
@@ -195,12 +197,12 @@ TEST(DeformationTransfer, AMismatchedTopologyIsRefusedNamingBothFiles) {
   EXPECT_NE(by_triangle.find("triangles[5]"), std::string::npos) << by_triangle;
 
   EXPECT_EQ(message_of([&] {
-              oris::require_shared_topology(static_cast<int>(grid.vertices.rows()), grid.triangles, "actor.glb",
+              oris::importer::require_shared_topology(static_cast<int>(grid.vertices.rows()), grid.triangles, "actor.glb",
                                             static_cast<int>(grid.vertices.rows()), grid.triangles, "creature.glb");
             }),
             "");
   EXPECT_THROW(DeformationTransfer(grid.vertices, other.vertices, grid.triangles, std::vector<int>{}),
-               oris::InputError);
+               oris::importer::InputError);
 }
 
 }  // namespace

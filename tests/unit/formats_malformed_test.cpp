@@ -13,12 +13,14 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "oris/importer/capture_io.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/overrides_io.h"
-#include "oris/importer/point_cache_io.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/weights_csv_io.h"
+#include "oris/importer/formats/capture_io.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/formats/overrides_io.h"
+#include "oris/importer/formats/point_cache_io.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/formats/weights_csv_io.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -33,8 +35,8 @@ constexpr const char* kCsvFile = "weights.csv";
 constexpr const char* kOverridesFile = "shot.overrides.json";
 
 // A 4 x 3 grid of vertices (index = 4 row + column), two triangles per square, and two shapes.
-oris::BlendshapeRig small_rig() {
-  oris::BlendshapeRig rig;
+oris::importer::BlendshapeRig small_rig() {
+  oris::importer::BlendshapeRig rig;
   rig.neutral.resize(12, 3);
   for (int v = 0; v < 12; ++v) rig.neutral.row(v) << v % 4, v / 4, 0.0;
   rig.triangles.resize(12, 3);
@@ -46,7 +48,7 @@ oris::BlendshapeRig small_rig() {
       rig.triangles.row(t++) << a, a + 5, a + 4;
     }
   rig.shape_names = {"jawOpen", "eyeBlink_L"};
-  rig.deltas.assign(2, oris::Vertices::Zero(12, 3));
+  rig.deltas.assign(2, oris::importer::Vertices::Zero(12, 3));
   return rig;
 }
 
@@ -138,7 +140,7 @@ void set_i32(std::string& bytes, size_t offset, std::int32_t v) {
 // ---- The readers under test, each fed a mutated valid input ----
 
 std::function<void()> rig_text(std::string text) {
-  return [text] { oris::parse_rig_description(text, kRigFile); };
+  return [text] { oris::importer::parse_rig_description(text, kRigFile); };
 }
 std::function<void()> rig_json(Mutation mutate) {
   json j = valid_rig_json();
@@ -146,64 +148,64 @@ std::function<void()> rig_json(Mutation mutate) {
   return rig_text(j.dump());
 }
 // The description parsed from valid JSON, changed in memory, then checked against small_rig().
-std::function<void()> rig_against_mesh(std::function<void(oris::RigDescription&)> mutate) {
+std::function<void()> rig_against_mesh(std::function<void(oris::importer::RigDescription&)> mutate) {
   return [mutate] {
-    oris::RigDescription desc = oris::parse_rig_description(valid_rig_json().dump(), kRigFile);
+    oris::importer::RigDescription desc = oris::importer::parse_rig_description(valid_rig_json().dump(), kRigFile);
     mutate(desc);
-    oris::validate_rig_description(desc, small_rig(), kRigFile);
+    oris::importer::validate_rig_description(desc, small_rig(), kRigFile);
   };
 }
 std::function<void()> capture_json(Mutation mutate) {
   json j = valid_capture_json();
   mutate(j);
-  return [text = j.dump()] { oris::parse_capture(text, kCaptureFile); };
+  return [text = j.dump()] { oris::importer::parse_capture(text, kCaptureFile); };
 }
-std::function<void()> capture_in_memory(std::function<void(oris::Capture&)> mutate) {
+std::function<void()> capture_in_memory(std::function<void(oris::importer::Capture&)> mutate) {
   return [mutate] {
-    oris::Capture cap = oris::parse_capture(valid_capture_json().dump(), kCaptureFile);
+    oris::importer::Capture cap = oris::importer::parse_capture(valid_capture_json().dump(), kCaptureFile);
     mutate(cap);
-    oris::validate_capture(cap, kCaptureFile);
+    oris::importer::validate_capture(cap, kCaptureFile);
   };
 }
 std::function<void()> capture_against_rig(Mutation mutate_capture,
-                                          std::function<void(oris::RigDescription&)> mutate_rig) {
+                                          std::function<void(oris::importer::RigDescription&)> mutate_rig) {
   json j = valid_capture_json();
   mutate_capture(j);
   return [text = j.dump(), mutate_rig] {
-    oris::RigDescription desc = oris::parse_rig_description(valid_rig_json().dump(), kRigFile);
+    oris::importer::RigDescription desc = oris::importer::parse_rig_description(valid_rig_json().dump(), kRigFile);
     mutate_rig(desc);
-    oris::validate_capture_against_rig(oris::parse_capture(text, kCaptureFile), desc, kCaptureFile);
+    oris::importer::validate_capture_against_rig(oris::importer::parse_capture(text, kCaptureFile), desc, kCaptureFile);
   };
 }
 std::function<void()> cameras_json(Mutation mutate) {
   json j = valid_cameras_json();
   mutate(j);
-  return [text = j.dump()] { oris::parse_cameras(text, kCamerasFile); };
+  return [text = j.dump()] { oris::importer::parse_cameras(text, kCamerasFile); };
 }
 std::function<void()> pc2(std::function<void(std::string&)> mutate) {
   std::string bytes = valid_pc2();
   mutate(bytes);
-  return [bytes] { oris::parse_point_cache(bytes, kPc2File); };
+  return [bytes] { oris::importer::parse_point_cache(bytes, kPc2File); };
 }
 std::function<void()> csv(std::string text) {
-  return [text] { oris::parse_weights_csv(text, kCsvFile); };
+  return [text] { oris::importer::parse_weights_csv(text, kCsvFile); };
 }
 std::function<void()> overrides_json(Mutation mutate) {
   json j = valid_overrides_json();
   mutate(j);
-  return [text = j.dump()] { oris::parse_overrides(text, kOverridesFile); };
+  return [text = j.dump()] { oris::importer::parse_overrides(text, kOverridesFile); };
 }
 std::function<void()> overrides_against(Mutation mutate) {
   json j = valid_overrides_json();
   mutate(j);
   return [text = j.dump()] {
-    const oris::Overrides o = oris::parse_overrides(text, kOverridesFile);
-    oris::validate_overrides_against(o, {"eyeBlink_L", "jawOpen", "mouthSmile_R"}, {"actor", "creature"},
+    const oris::Overrides o = oris::importer::parse_overrides(text, kOverridesFile);
+    oris::importer::validate_overrides_against(o, {"eyeBlink_L", "jawOpen", "mouthSmile_R"}, {"actor", "creature"},
                                      kOverridesFile);
   };
 }
 
-auto no_rig_change = [](oris::RigDescription&) {};
+auto no_rig_change = [](oris::importer::RigDescription&) {};
 auto no_capture_change = [](json&) {};
 
 struct MalformedCase {
@@ -328,46 +330,46 @@ std::vector<MalformedCase> malformed_cases() {
       // ---- rig description against its mesh ----
       {"rig: vertex index out of range",
        kRigFile,
-       rig_against_mesh([](oris::RigDescription& d) { d.markers[1].vertices[2] = 99; }),
+       rig_against_mesh([](oris::importer::RigDescription& d) { d.markers[1].vertices[2] = 99; }),
        {"markers[1].vertices[2]", "< 12", "got 99"}},
       {"rig: marker vertices not a triangle",
        kRigFile,
-       rig_against_mesh([](oris::RigDescription& d) {
+       rig_against_mesh([](oris::importer::RigDescription& d) {
          d.markers[0].vertices = {0, 1, 2};
        }),
        {"markers[0].vertices", "one mesh triangle"}},
       {"rig: candidate not along mesh edges",
        kRigFile,
-       rig_against_mesh([](oris::RigDescription& d) {
+       rig_against_mesh([](oris::importer::RigDescription& d) {
          d.contours["lip_upper"].candidates[0].vertices = {4, 5, 7};
        }),
        {"contours.lip_upper.candidates[0].vertices[2]", "mesh edge from vertex 5 to vertex 7"}},
       {"rig: candidate vertex out of range",
        kRigFile,
        rig_against_mesh(
-           [](oris::RigDescription& d) { d.contours["lid_lower_L"].candidates[0].vertices.push_back(12); }),
+           [](oris::importer::RigDescription& d) { d.contours["lid_lower_L"].candidates[0].vertices.push_back(12); }),
        {"contours.lid_lower_L.candidates[0].vertices[2]", "< 12"}},
       {"rig: bounds of an unknown shape",
        kRigFile,
-       rig_against_mesh([](oris::RigDescription& d) {
+       rig_against_mesh([](oris::importer::RigDescription& d) {
          d.shape_bounds["mouthSmile_L"] = {0, 1};
        }),
        {"weight_bounds.mouthSmile_L", "unknown shape \"mouthSmile_L\""}},
       {"rig: fixed vertex out of range",
        kRigFile,
-       rig_against_mesh([](oris::RigDescription& d) { d.fixed_vertices.push_back(40); }),
+       rig_against_mesh([](oris::importer::RigDescription& d) { d.fixed_vertices.push_back(40); }),
        {"fixed_vertices[2]", "< 12", "got 40"}},
       {"rig: region vertex out of range",
        kRigFile,
-       rig_against_mesh([](oris::RigDescription& d) { d.regions["eyes"] = {12}; }),
+       rig_against_mesh([](oris::importer::RigDescription& d) { d.regions["eyes"] = {12}; }),
        {"regions.eyes[0]", "< 12"}},
       {"rig: non-finite cornea centre",
        kRigFile,
-       rig_against_mesh([nan](oris::RigDescription& d) { d.eyes["R"].center.y() = nan; }),
+       rig_against_mesh([nan](oris::importer::RigDescription& d) { d.eyes["R"].center.y() = nan; }),
        {"eyes.R.cornea_center", "finite"}},
       {"rig: in-memory weights summing to 2",
        kRigFile,
-       rig_against_mesh([](oris::RigDescription& d) {
+       rig_against_mesh([](oris::importer::RigDescription& d) {
          d.markers[1].weights = {1.0, 0.5, 0.5};
        }),
        {"markers[1].weights", "sum to 1"}},
@@ -522,12 +524,12 @@ std::vector<MalformedCase> malformed_cases() {
        {"cameras[1].name", "unique camera names"}},
       {"capture: NaN point in memory",
        kCaptureFile,
-       capture_in_memory([nan](oris::Capture& c) { c.frames[0].curves[1].points[1].x() = nan; }),
+       capture_in_memory([nan](oris::importer::Capture& c) { c.frames[0].curves[1].points[1].x() = nan; }),
        {"frames[0].curves[1].points[1]", "finite"}},
       {"capture: infinite bundle in memory",
        kCaptureFile,
        capture_in_memory(
-           [](oris::Capture& c) { c.frames[0].bundles["m1"].z() = std::numeric_limits<double>::infinity(); }),
+           [](oris::importer::Capture& c) { c.frames[0].bundles["m1"].z() = std::numeric_limits<double>::infinity(); }),
        {"frames[0].bundles.m1", "finite"}},
       {"capture: unknown marker for the rig",
        kCaptureFile,
@@ -548,7 +550,7 @@ std::vector<MalformedCase> malformed_cases() {
       {"capture: contour the rig does not have",
        kCaptureFile,
        capture_against_rig(no_capture_change,
-                           [](oris::RigDescription& d) {
+                           [](oris::importer::RigDescription& d) {
                              d.contours.erase("lid_upper_L");
                              d.contours.erase("lid_lower_L");
                            }),
@@ -741,7 +743,7 @@ TEST(FormatsMalformed, EveryCaseNamesFilePathAndExpectation) {
     try {
       c.read();
       ADD_FAILURE() << "no InputError";
-    } catch (const oris::InputError& e) {
+    } catch (const oris::importer::InputError& e) {
       const std::string message = e.what();
       EXPECT_EQ(message.rfind(c.file + ": ", 0), 0u) << message;
       EXPECT_EQ(e.file(), c.file);
@@ -755,28 +757,28 @@ TEST(FormatsMalformed, EveryCaseNamesFilePathAndExpectation) {
 
 // The valid inputs the cases start from are valid: each case fails for its own reason.
 TEST(FormatsMalformed, BaseInputsAreValid) {
-  const oris::RigDescription desc = oris::parse_rig_description(valid_rig_json().dump(), kRigFile);
-  EXPECT_NO_THROW(oris::validate_rig_description(desc, small_rig(), kRigFile));
-  const oris::Capture cap = oris::parse_capture(valid_capture_json().dump(), kCaptureFile);
-  EXPECT_NO_THROW(oris::validate_capture_against_rig(cap, desc, kCaptureFile));
-  EXPECT_EQ(oris::parse_cameras(valid_cameras_json().dump(), kCamerasFile).size(), 2u);
-  EXPECT_EQ(oris::parse_point_cache(valid_pc2(), kPc2File).positions.size(), 24u);
-  EXPECT_EQ(oris::parse_weights_csv(kValidCsv, kCsvFile).frames.size(), 3u);
-  const oris::Overrides o = oris::parse_overrides(valid_overrides_json().dump(), kOverridesFile);
+  const oris::importer::RigDescription desc = oris::importer::parse_rig_description(valid_rig_json().dump(), kRigFile);
+  EXPECT_NO_THROW(oris::importer::validate_rig_description(desc, small_rig(), kRigFile));
+  const oris::importer::Capture cap = oris::importer::parse_capture(valid_capture_json().dump(), kCaptureFile);
+  EXPECT_NO_THROW(oris::importer::validate_capture_against_rig(cap, desc, kCaptureFile));
+  EXPECT_EQ(oris::importer::parse_cameras(valid_cameras_json().dump(), kCamerasFile).size(), 2u);
+  EXPECT_EQ(oris::importer::parse_point_cache(valid_pc2(), kPc2File).positions.size(), 24u);
+  EXPECT_EQ(oris::importer::parse_weights_csv(kValidCsv, kCsvFile).frames.size(), 3u);
+  const oris::Overrides o = oris::importer::parse_overrides(valid_overrides_json().dump(), kOverridesFile);
   EXPECT_NO_THROW(
-      oris::validate_overrides_against(o, {"eyeBlink_L", "jawOpen", "mouthSmile_R"}, {"actor"}, kOverridesFile));
+      oris::importer::validate_overrides_against(o, {"eyeBlink_L", "jawOpen", "mouthSmile_R"}, {"actor"}, kOverridesFile));
 }
 
 // Never a crash nor another exception: every truncation and a few thousand random byte changes of each
 // valid input either read or throw InputError.
 TEST(FormatsMalformed, TruncatedAndCorruptedInputsThrowOnlyInputError) {
   const std::vector<std::pair<std::string, std::function<void(const std::string&)>>> readers = {
-      {valid_rig_json().dump(1), [](const std::string& t) { oris::parse_rig_description(t, kRigFile); }},
-      {valid_capture_json().dump(1), [](const std::string& t) { oris::parse_capture(t, kCaptureFile); }},
-      {valid_cameras_json().dump(1), [](const std::string& t) { oris::parse_cameras(t, kCamerasFile); }},
-      {valid_overrides_json().dump(1), [](const std::string& t) { oris::parse_overrides(t, kOverridesFile); }},
-      {kValidCsv, [](const std::string& t) { oris::parse_weights_csv(t, kCsvFile); }},
-      {valid_pc2(), [](const std::string& t) { oris::parse_point_cache(t, kPc2File); }},
+      {valid_rig_json().dump(1), [](const std::string& t) { oris::importer::parse_rig_description(t, kRigFile); }},
+      {valid_capture_json().dump(1), [](const std::string& t) { oris::importer::parse_capture(t, kCaptureFile); }},
+      {valid_cameras_json().dump(1), [](const std::string& t) { oris::importer::parse_cameras(t, kCamerasFile); }},
+      {valid_overrides_json().dump(1), [](const std::string& t) { oris::importer::parse_overrides(t, kOverridesFile); }},
+      {kValidCsv, [](const std::string& t) { oris::importer::parse_weights_csv(t, kCsvFile); }},
+      {valid_pc2(), [](const std::string& t) { oris::importer::parse_point_cache(t, kPc2File); }},
   };
   std::mt19937 rng(2024);
   static const char kAlphabet[] = "{}[]\",:.-+0123456789eE \n\rabcxyz\0\xff";
@@ -794,7 +796,7 @@ TEST(FormatsMalformed, TruncatedAndCorruptedInputsThrowOnlyInputError) {
     for (const std::string& input : inputs) {
       try {
         read(input);
-      } catch (const oris::InputError&) {
+      } catch (const oris::importer::InputError&) {
         ++input_errors;
       } catch (const std::exception& e) {
         ADD_FAILURE() << "not an InputError: " << e.what() << "\nfor input:\n" << input;
@@ -805,24 +807,24 @@ TEST(FormatsMalformed, TruncatedAndCorruptedInputsThrowOnlyInputError) {
 }
 
 TEST(FormatsMalformed, ReadingAMissingFileNamesIt) {
-  EXPECT_THROW(oris::read_capture("/nonexistent/shot.capture.json"), oris::InputError);
-  EXPECT_THROW(oris::read_point_cache("/nonexistent/truth.pc2"), oris::InputError);
+  EXPECT_THROW(oris::importer::read_capture("/nonexistent/shot.capture.json"), oris::importer::InputError);
+  EXPECT_THROW(oris::importer::read_point_cache("/nonexistent/truth.pc2"), oris::importer::InputError);
   try {
-    oris::read_rig_description("/nonexistent/face.rig.json");
+    oris::importer::read_rig_description("/nonexistent/face.rig.json");
     FAIL();
-  } catch (const oris::InputError& e) {
+  } catch (const oris::importer::InputError& e) {
     EXPECT_EQ(e.file(), "/nonexistent/face.rig.json");
   }
 }
 
 TEST(FormatsMalformed, WritersRefuseInvalidValuesAndLeaveNothing) {
-  oris::Capture cap = oris::parse_capture(valid_capture_json().dump(), kCaptureFile);
+  oris::importer::Capture cap = oris::importer::parse_capture(valid_capture_json().dump(), kCaptureFile);
   cap.frames[0].curves[0].points.resize(1);
   const std::string path = ::testing::TempDir() + "oris_refused.capture.json";
   try {
-    oris::write_capture(cap, path);
+    oris::importer::write_capture(cap, path);
     FAIL();
-  } catch (const oris::InputError& e) {
+  } catch (const oris::importer::InputError& e) {
     EXPECT_EQ(e.file(), path);
     EXPECT_EQ(e.path(), "frames[0].curves[0].points");
   }

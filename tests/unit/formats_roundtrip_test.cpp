@@ -13,13 +13,15 @@
 #include <limits>
 #include <random>
 
-#include "oris/importer/atomic_file.h"
-#include "oris/importer/capture_io.h"
-#include "oris/importer/input_error.h"
-#include "oris/importer/overrides_io.h"
-#include "oris/importer/point_cache_io.h"
-#include "oris/importer/rig_description_io.h"
-#include "oris/importer/weights_csv_io.h"
+#include "oris/importer/core/atomic_file.h"
+#include "oris/importer/formats/capture_io.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/formats/overrides_io.h"
+#include "oris/importer/formats/point_cache_io.h"
+#include "oris/importer/formats/rig_description_io.h"
+#include "oris/importer/formats/weights_csv_io.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -62,9 +64,9 @@ void expect_same_vector(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen:
 
 // ---- Rig description ----
 
-oris::RigDescription make_description() {
+oris::importer::RigDescription make_description() {
   std::mt19937 rng(7);
-  oris::RigDescription d;
+  oris::importer::RigDescription d;
   d.mesh = "meshes/actor face.glb";
   d.mesh_name = "face";
   d.unit_m = 0.01;
@@ -72,7 +74,7 @@ oris::RigDescription make_description() {
   d.shape_bounds["jawOpen"] = {0.0, 1.0};
   d.shape_bounds["mouthSmile_L"] = {-0.25, 1.0 / 3.0};
   for (int i = 0; i < 20; ++i) {
-    oris::MarkerPoint m;
+    oris::importer::MarkerPoint m;
     m.name = marker_name(100 + i);
     m.vertices = {3 * i, 3 * i + 1, 3 * i + 2};
     const double a = std::uniform_real_distribution<double>(0.0, 0.5)(rng);
@@ -82,10 +84,10 @@ oris::RigDescription make_description() {
   }
   d.eyes["L"] = {Eigen::Vector3d(3.1, 2.0, 9.5), 0.8};
   d.eyes["R"] = {Eigen::Vector3d(-3.1, 2.0, tricky(rng)), 1.0 / 3.0};
-  for (const char* name : oris::kContourNames) {
-    oris::Contour c;
+  for (const char* name : oris::importer::kContourNames) {
+    oris::importer::Contour c;
     for (int k = 0; k < 3; ++k) {
-      oris::ContourCandidate cand;
+      oris::importer::ContourCandidate cand;
       for (int v = 0; v < 5 + k; ++v) cand.vertices.push_back(1000 * k + 7 * v);
       cand.middle = k == 1 ? -1 : 2;
       c.candidates.push_back(cand);
@@ -104,7 +106,7 @@ oris::RigDescription make_description() {
   return d;
 }
 
-void expect_same_description(const oris::RigDescription& a, const oris::RigDescription& b) {
+void expect_same_description(const oris::importer::RigDescription& a, const oris::importer::RigDescription& b) {
   EXPECT_EQ(a.mesh, b.mesh);
   EXPECT_EQ(a.mesh_name, b.mesh_name);
   EXPECT_SAME_DOUBLE(a.unit_m, b.unit_m);
@@ -125,7 +127,7 @@ void expect_same_description(const oris::RigDescription& a, const oris::RigDescr
   ASSERT_EQ(a.contours.size(), b.contours.size());
   for (const auto& [name, contour] : a.contours) {
     ASSERT_TRUE(b.contours.count(name)) << name;
-    const oris::Contour& other = b.contours.at(name);
+    const oris::importer::Contour& other = b.contours.at(name);
     EXPECT_EQ(contour.eye, other.eye);
     ASSERT_EQ(contour.candidates.size(), other.candidates.size());
     for (size_t c = 0; c < contour.candidates.size(); ++c) {
@@ -146,17 +148,17 @@ void expect_same_description(const oris::RigDescription& a, const oris::RigDescr
 
 TEST(FormatsRoundTrip, RigDescription) {
   const fs::path d = fresh_dir("rig");
-  const oris::RigDescription desc = make_description();
+  const oris::importer::RigDescription desc = make_description();
   const std::string path = (d / "actor.rig.json").string();
-  oris::write_rig_description(desc, path);
+  oris::importer::write_rig_description(desc, path);
   EXPECT_EQ(file_count(d), 1u);  // no temporary left behind
-  expect_same_description(desc, oris::read_rig_description(path));
+  expect_same_description(desc, oris::importer::read_rig_description(path));
 
   // Absent optional fields take the formats' defaults.
-  oris::RigDescription minimal;
+  oris::importer::RigDescription minimal;
   minimal.mesh = "a.glb";
   minimal.unit_m = 1.0;
-  const oris::RigDescription back = oris::parse_rig_description(oris::format_rig_description(minimal), "min.rig.json");
+  const oris::importer::RigDescription back = oris::importer::parse_rig_description(oris::importer::format_rig_description(minimal), "min.rig.json");
   EXPECT_FALSE(back.corrective_vertices.has_value());
   EXPECT_EQ(back.default_bounds, std::make_pair(-1.0, 1.0));
   expect_same_description(minimal, back);
@@ -164,7 +166,7 @@ TEST(FormatsRoundTrip, RigDescription) {
 }
 
 TEST(FormatsRoundTrip, RigDescriptionTextIsReadable) {
-  const std::string text = oris::format_rig_description(make_description());
+  const std::string text = oris::importer::format_rig_description(make_description());
   // The header first, one field per line, long index lists wrapped rather than one number per line.
   EXPECT_EQ(text.rfind("{\n  \"format\": \"oris.rig\",\n  \"version\": 1,\n", 0), 0u) << text.substr(0, 80);
   size_t longest = 0, lines = 0;
@@ -179,8 +181,8 @@ TEST(FormatsRoundTrip, RigDescriptionTextIsReadable) {
 
 // ---- Capture and cameras ----
 
-oris::Camera make_camera(const std::string& name, std::mt19937& rng) {
-  oris::Camera c;
+oris::importer::Camera make_camera(const std::string& name, std::mt19937& rng) {
+  oris::importer::Camera c;
   c.name = name;
   c.width = 1920;
   c.height = 1080;
@@ -188,16 +190,16 @@ oris::Camera make_camera(const std::string& name, std::mt19937& rng) {
   return c;
 }
 
-oris::Capture make_capture() {
+oris::importer::Capture make_capture() {
   std::mt19937 rng(11);
-  oris::Capture cap;
+  oris::importer::Capture cap;
   cap.fps = 29.97;
   cap.first_frame = 1001;
   cap.frame_count = 12;
   cap.cameras = {make_camera("hmc_left", rng), make_camera("hmc_right", rng)};
   const int frames[] = {1001, 1002, 1005, 1011};  // not contiguous
   for (int f : frames) {
-    oris::CaptureFrame frame;
+    oris::importer::CaptureFrame frame;
     frame.frame = f;
     if (f == 1005) {  // nothing tracked: legal
       cap.frames.push_back(frame);
@@ -208,7 +210,7 @@ oris::Capture make_capture() {
       if (m % 2) frame.markers["hmc_right"][marker_name(m)] = {tricky(rng), tricky(rng)};
     }
     frame.bundles["m3"] = {tricky(rng), tricky(rng), tricky(rng)};
-    oris::CurveTrack curve;
+    oris::importer::CurveTrack curve;
     curve.camera = "hmc_left";
     curve.contour = "lip_upper";
     curve.span = {0.0, 0.5};
@@ -223,7 +225,7 @@ oris::Capture make_capture() {
   return cap;
 }
 
-void expect_same_cameras(const std::vector<oris::Camera>& a, const std::vector<oris::Camera>& b) {
+void expect_same_cameras(const std::vector<oris::importer::Camera>& a, const std::vector<oris::importer::Camera>& b) {
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].name, b[i].name);
@@ -234,14 +236,14 @@ void expect_same_cameras(const std::vector<oris::Camera>& a, const std::vector<o
   }
 }
 
-void expect_same_capture(const oris::Capture& a, const oris::Capture& b) {
+void expect_same_capture(const oris::importer::Capture& a, const oris::importer::Capture& b) {
   EXPECT_SAME_DOUBLE(a.fps, b.fps);
   EXPECT_EQ(a.first_frame, b.first_frame);
   EXPECT_EQ(a.frame_count, b.frame_count);
   expect_same_cameras(a.cameras, b.cameras);
   ASSERT_EQ(a.frames.size(), b.frames.size());
   for (size_t f = 0; f < a.frames.size(); ++f) {
-    const oris::CaptureFrame &fa = a.frames[f], &fb = b.frames[f];
+    const oris::importer::CaptureFrame &fa = a.frames[f], &fb = b.frames[f];
     EXPECT_EQ(fa.frame, fb.frame);
     ASSERT_EQ(fa.markers.size(), fb.markers.size());
     for (const auto& [camera, markers] : fa.markers) {
@@ -272,20 +274,20 @@ void expect_same_capture(const oris::Capture& a, const oris::Capture& b) {
 
 TEST(FormatsRoundTrip, Capture) {
   const fs::path d = fresh_dir("capture");
-  const oris::Capture cap = make_capture();
+  const oris::importer::Capture cap = make_capture();
   const std::string path = (d / "shot.capture.json").string();
-  oris::write_capture(cap, path);
+  oris::importer::write_capture(cap, path);
   EXPECT_EQ(file_count(d), 1u);
-  expect_same_capture(cap, oris::read_capture(path));
+  expect_same_capture(cap, oris::importer::read_capture(path));
   fs::remove_all(d);
 }
 
 TEST(FormatsRoundTrip, Cameras) {
   const fs::path d = fresh_dir("cameras");
-  const std::vector<oris::Camera> cameras = make_capture().cameras;
+  const std::vector<oris::importer::Camera> cameras = make_capture().cameras;
   const std::string path = (d / "helmet.cameras.json").string();
-  oris::write_cameras(cameras, path);
-  expect_same_cameras(cameras, oris::read_cameras(path));
+  oris::importer::write_cameras(cameras, path);
+  expect_same_cameras(cameras, oris::importer::read_cameras(path));
   fs::remove_all(d);
 }
 
@@ -307,7 +309,7 @@ TEST(FormatsRoundTrip, CaptureFromSpecExample) {
       { "frame": 1003 }
     ]
   })";
-  const oris::Capture cap = oris::parse_capture(text, "spec.capture.json");
+  const oris::importer::Capture cap = oris::importer::parse_capture(text, "spec.capture.json");
   ASSERT_EQ(cap.cameras.size(), 2u);
   EXPECT_EQ(cap.cameras[0].projection(2, 3), 20.0);
   EXPECT_EQ(cap.cameras[0].projection(0, 2), 960.0);
@@ -322,9 +324,9 @@ TEST(FormatsRoundTrip, CaptureFromSpecExample) {
 
 // ---- PC2 ----
 
-oris::PointCache make_cache(int points, int samples) {
+oris::importer::PointCache make_cache(int points, int samples) {
   std::mt19937 rng(5);
-  oris::PointCache c;
+  oris::importer::PointCache c;
   c.point_count = points;
   c.sample_count = samples;
   c.start_frame = 1001.0f;
@@ -348,13 +350,13 @@ float f32_at(const std::string& bytes, size_t offset) {
 
 TEST(FormatsRoundTripPc2, WritesTheDocumentedLayoutAndReadsBack) {
   const fs::path d = fresh_dir("pc2");
-  const oris::PointCache cache = make_cache(7, 4);
+  const oris::importer::PointCache cache = make_cache(7, 4);
   const std::string path = (d / "truth.pc2").string();
-  oris::write_point_cache(cache, path);
+  oris::importer::write_point_cache(cache, path);
   EXPECT_EQ(file_count(d), 1u);
 
   // The layout of formats.md, decoded here independently of the reader.
-  const std::string bytes = oris::read_file(path);
+  const std::string bytes = oris::importer::read_file(path);
   ASSERT_EQ(bytes.size(), 32u + 4u * 7u * 3u * 4u);
   EXPECT_EQ(std::memcmp(bytes.data(), "POINTCACHE2\0", 12), 0);
   EXPECT_EQ(i32_at(bytes, 12), 1);  // version
@@ -366,7 +368,7 @@ TEST(FormatsRoundTripPc2, WritesTheDocumentedLayoutAndReadsBack) {
   EXPECT_EQ(std::bit_cast<std::uint32_t>(f32_at(bytes, 32 + ((2 * 7 + 5) * 3 + 2) * 4)),
             std::bit_cast<std::uint32_t>(cache.positions[(2 * 7 + 5) * 3 + 2]));
 
-  const oris::PointCache back = oris::read_point_cache(path);
+  const oris::importer::PointCache back = oris::importer::read_point_cache(path);
   EXPECT_EQ(back.point_count, 7);
   EXPECT_EQ(back.sample_count, 4);
   EXPECT_EQ(back.start_frame, 1001.0f);
@@ -379,18 +381,18 @@ TEST(FormatsRoundTripPc2, WritesTheDocumentedLayoutAndReadsBack) {
 
 TEST(FormatsRoundTripPc2, StreamingWriterMatchesWholeWriter) {
   const fs::path d = fresh_dir("pc2stream");
-  const oris::PointCache cache = make_cache(5, 6);
+  const oris::importer::PointCache cache = make_cache(5, 6);
   const std::string whole = (d / "whole.pc2").string(), streamed = (d / "streamed.pc2").string();
-  oris::write_point_cache(cache, whole);
+  oris::importer::write_point_cache(cache, whole);
   {
-    oris::Pc2Writer writer(streamed, 5, 6, 1001.0f);
+    oris::importer::Pc2Writer writer(streamed, 5, 6, 1001.0f);
     for (int s = 0; s < 6; ++s) {
       writer.add_sample(cache.sample(s));
       EXPECT_FALSE(fs::exists(streamed));  // nothing at the destination before commit
     }
     writer.commit();
   }
-  EXPECT_EQ(oris::read_file(streamed), oris::read_file(whole));
+  EXPECT_EQ(oris::importer::read_file(streamed), oris::importer::read_file(whole));
   EXPECT_EQ(file_count(d), 2u);
   fs::remove_all(d);
 }
@@ -398,12 +400,12 @@ TEST(FormatsRoundTripPc2, StreamingWriterMatchesWholeWriter) {
 TEST(FormatsRoundTripPc2, StreamingWriterScalesRigUnitsToMetres) {
   const fs::path d = fresh_dir("pc2units");
   const std::string path = (d / "cm.pc2").string();
-  oris::Vertices v(2, 3);
+  oris::importer::Vertices v(2, 3);
   v << 1.0, 2.0, 3.0, -50.0, 0.5, 100.0;  // centimetres
-  oris::Pc2Writer writer(path, 2, 1, 0.0f);
+  oris::importer::Pc2Writer writer(path, 2, 1, 0.0f);
   writer.add_sample(v, 0.01);
   writer.commit();
-  const oris::PointCache back = oris::read_point_cache(path);
+  const oris::importer::PointCache back = oris::importer::read_point_cache(path);
   const float expected[] = {0.01f, 0.02f, 0.03f, -0.5f, 0.005f, 1.0f};
   for (int k = 0; k < 6; ++k) EXPECT_FLOAT_EQ(back.positions[static_cast<size_t>(k)], expected[k]);
   fs::remove_all(d);
@@ -412,10 +414,10 @@ TEST(FormatsRoundTripPc2, StreamingWriterScalesRigUnitsToMetres) {
 TEST(FormatsRoundTripPc2, UnfinishedStreamLeavesNothing) {
   const fs::path d = fresh_dir("pc2abort");
   {
-    oris::Pc2Writer writer((d / "partial.pc2").string(), 3, 10, 0.0f);
+    oris::importer::Pc2Writer writer((d / "partial.pc2").string(), 3, 10, 0.0f);
     const float xyz[9] = {};
     writer.add_sample(xyz);
-    EXPECT_THROW(writer.commit(), oris::InputError);  // 1 of 10 samples
+    EXPECT_THROW(writer.commit(), oris::importer::InputError);  // 1 of 10 samples
   }
   EXPECT_TRUE(fs::is_empty(d));
   fs::remove_all(d);
@@ -426,19 +428,19 @@ TEST(FormatsRoundTripPc2, UnfinishedStreamLeavesNothing) {
 TEST(FormatsRoundTripCsv, WeightsTable) {
   const fs::path d = fresh_dir("csv");
   std::mt19937 rng(3);
-  oris::WeightsTable t;
+  oris::importer::WeightsTable t;
   t.names = {"jawOpen", "eyeBlink_L", "eyeBlink_R", "mouthSmile_L"};
   t.frames = {-3, 0, 1, 2, 10, 1001};
   t.values.resize(6, 4);
   for (Eigen::Index r = 0; r < 6; ++r)
     for (Eigen::Index c = 0; c < 4; ++c) t.values(r, c) = tricky(rng);
   const std::string path = (d / "weights.csv").string();
-  oris::write_weights_csv(t, path);
+  oris::importer::write_weights_csv(t, path);
   EXPECT_EQ(file_count(d), 1u);
-  const std::string text = oris::read_file(path);
+  const std::string text = oris::importer::read_file(path);
   EXPECT_EQ(text.rfind("frame,jawOpen,eyeBlink_L,eyeBlink_R,mouthSmile_L\n-3,", 0), 0u) << text.substr(0, 80);
 
-  const oris::WeightsTable back = oris::read_weights_csv(path);
+  const oris::importer::WeightsTable back = oris::importer::read_weights_csv(path);
   EXPECT_EQ(back.names, t.names);
   EXPECT_EQ(back.frames, t.frames);
   ASSERT_EQ(back.values.rows(), 6);
@@ -449,7 +451,7 @@ TEST(FormatsRoundTripCsv, WeightsTable) {
 }
 
 TEST(FormatsRoundTripCsv, ReadsCrlfBomAndSpaces) {
-  const oris::WeightsTable t = oris::parse_weights_csv(
+  const oris::importer::WeightsTable t = oris::importer::parse_weights_csv(
       "\xEF\xBB\xBF"
       "frame, a ,b\r\n0, 0.5 ,1\r\n\r\n2,+0.25,-1e-3\r\n",
       "x.csv");
@@ -475,8 +477,8 @@ TEST(FormatsRoundTrip, Overrides) {
   all.overrides.push_back({"browInnerUp", oris::OverrideMode::kAdd, -0.125, 0.5, std::array<int, 2>{1, 1}, {0, 0}});
   o.layers = {blink, all};
   const std::string path = (d / "shot.overrides.json").string();
-  oris::write_overrides(o, path);
-  const oris::Overrides back = oris::read_overrides(path);
+  oris::importer::write_overrides(o, path);
+  const oris::Overrides back = oris::importer::read_overrides(path);
   EXPECT_SAME_DOUBLE(back.corrective_amount, o.corrective_amount);
   ASSERT_EQ(back.layers.size(), 2u);
   for (size_t l = 0; l < 2; ++l) {
@@ -502,7 +504,7 @@ TEST(FormatsRoundTrip, OverridesSpecExampleDefaults) {
     "layers": [ { "name": "extra blink",
       "overrides": [ {"target": "jawOpen", "mode": "multiply", "value": 0.8},
                      {"target": "mouthSmile_R", "mode": "mute"} ] } ] })";
-  const oris::Overrides o = oris::parse_overrides(text, "o.json");
+  const oris::Overrides o = oris::importer::parse_overrides(text, "o.json");
   EXPECT_EQ(o.corrective_amount, 1.0);
   ASSERT_EQ(o.layers.size(), 1u);
   EXPECT_EQ(o.layers[0].node, "");  // every node
@@ -511,7 +513,7 @@ TEST(FormatsRoundTrip, OverridesSpecExampleDefaults) {
   EXPECT_EQ(mute.amount, 1.0);
   EXPECT_FALSE(mute.frames.has_value());
   EXPECT_EQ(mute.fade, (std::array<int, 2>{0, 0}));
-  EXPECT_NO_THROW(oris::validate_overrides_against(o, {"jawOpen", "mouthSmile_R"}, {"actor", "creature"}, "o.json"));
+  EXPECT_NO_THROW(oris::importer::validate_overrides_against(o, {"jawOpen", "mouthSmile_R"}, {"actor", "creature"}, "o.json"));
 }
 
 }  // namespace

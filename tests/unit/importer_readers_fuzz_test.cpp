@@ -13,6 +13,8 @@
 #include "../fuzz/fuzz_importer_readers.h"
 #include "byte_mutation.h"
 
+using namespace oris::importer;
+
 namespace oris {
 namespace {
 

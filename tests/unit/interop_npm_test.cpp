@@ -18,10 +18,12 @@
 #include <nlohmann/json.hpp>
 
 #include "oris/gltf/clip.h"
-#include "oris/importer/point_cache_io.h"
+#include "oris/importer/formats/point_cache_io.h"
 #include "procedural_shot.h"
 #include "run_oris.h"
 #include "test_data.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -172,7 +174,7 @@ TEST(InteropNpm, GltfTransformSamplingMatchesOrisBakePortable) {
   const fs::path baked = f.shot.dir / "portable.pc2";
   const auto bake = run_oris({"bake", f.compressed.string(), "--node", "actor", "--pc2", baked.string(), "--portable"});
   ASSERT_EQ(bake.exit_code, 0) << bake.err;
-  const oris::PointCache cache = oris::read_point_cache(baked.string());
+  const oris::importer::PointCache cache = oris::importer::read_point_cache(baked.string());
   ASSERT_EQ(cache.sample_count, kFrames);
   ASSERT_EQ(static_cast<size_t>(cache.point_count), vertices);
 
@@ -216,7 +218,7 @@ TEST(InteropNpm, GltfTransformSamplesTheCreatureNodeAsOrisBakePortable) {
   const auto bake = run_oris(
       {"bake", two_node_clip().string(), "--node", "creature", "--pc2", baked.string(), "--portable", "--quiet"});
   ASSERT_EQ(bake.exit_code, 0) << bake.err;
-  const oris::PointCache cache = oris::read_point_cache(baked.string());
+  const oris::importer::PointCache cache = oris::importer::read_point_cache(baked.string());
   const size_t vertices = static_cast<size_t>(cache.point_count);
   const int frame = kFirstFrame + kFrames / 2;
   const fs::path sampled = f.shot.dir / "creature_sampled.f64";

@@ -1,4 +1,4 @@
-#include "oris/importer/mesh_topology.h"
+#include "oris/importer/core/mesh_topology.h"
 
 #include <gtest/gtest.h>
 
@@ -6,13 +6,15 @@
 #include <cmath>
 #include <set>
 
-#include "oris/importer/sphere_fit.h"
+#include "oris/importer/core/sphere_fit.h"
+
+using namespace oris::importer;
 
 namespace {
 
-using oris::CompressedRows;
-using oris::Triangles;
-using oris::Vertices;
+using oris::importer::CompressedRows;
+using oris::importer::Triangles;
+using oris::importer::Vertices;
 
 // An n x n vertex grid in the z = 0 plane (vertex (i, j) = index j * n + i at x = i, y = j), each unit
 // quad split into two triangles, counter-clockwise seen from +Z. The diagonals point away from the
@@ -79,21 +81,21 @@ void expect_cycle_follows_edges(const CompressedRows& adjacency, const std::vect
 
 TEST(MeshTopology, CubeHasEighteenEdgesAndNoBoundary) {
   const Triangles F = cube_triangles();
-  const oris::Edges E = oris::unique_edges(F);
+  const oris::importer::Edges E = oris::importer::unique_edges(F);
   EXPECT_EQ(E.rows(), 18);  // 12 cube edges + 6 face diagonals
   for (int e = 0; e < E.rows(); ++e) {
     EXPECT_LT(E(e, 0), E(e, 1));
     if (e > 0) {
       EXPECT_TRUE(E(e - 1, 0) < E(e, 0) || (E(e - 1, 0) == E(e, 0) && E(e - 1, 1) < E(e, 1)));
     }
-    EXPECT_EQ(oris::find_edge(E, E(e, 1), E(e, 0)), e);
+    EXPECT_EQ(oris::importer::find_edge(E, E(e, 1), E(e, 0)), e);
   }
-  EXPECT_EQ(oris::find_edge(E, 0, 6), -1);  // the cube's body diagonal is no edge
-  const CompressedRows incidence = oris::edge_triangles(F, E);
+  EXPECT_EQ(oris::importer::find_edge(E, 0, 6), -1);  // the cube's body diagonal is no edge
+  const CompressedRows incidence = oris::importer::edge_triangles(F, E);
   for (int e = 0; e < E.rows(); ++e) EXPECT_EQ(incidence.row(e).size(), 2u);
-  EXPECT_EQ(oris::boundary_edges(F).rows(), 0);
-  EXPECT_TRUE(oris::boundary_loops(F).empty());
-  const CompressedRows adjacency = oris::vertex_adjacency(F, 8);
+  EXPECT_EQ(oris::importer::boundary_edges(F).rows(), 0);
+  EXPECT_TRUE(oris::importer::boundary_loops(F).empty());
+  const CompressedRows adjacency = oris::importer::vertex_adjacency(F, 8);
   EXPECT_EQ(adjacency.items.size(), 36u);  // 2 x 18
   for (int v = 0; v < 8; ++v) {
     EXPECT_TRUE(std::is_sorted(adjacency.row(v).begin(), adjacency.row(v).end()));
@@ -104,11 +106,11 @@ TEST(MeshTopology, CubeHasEighteenEdgesAndNoBoundary) {
 TEST(MeshTopology, OneTriangleIsItsOwnBoundaryLoop) {
   Triangles F(1, 3);
   F << 2, 0, 1;
-  const oris::Edges B = oris::boundary_edges(F);
+  const oris::importer::Edges B = oris::importer::boundary_edges(F);
   ASSERT_EQ(B.rows(), 3);
   EXPECT_EQ(B(0, 0), 0);  // directed as the triangle walks: 0->1, 1->2, 2->0
   EXPECT_EQ(B(0, 1), 1);
-  const auto loops = oris::boundary_loops(F);
+  const auto loops = oris::importer::boundary_loops(F);
   ASSERT_EQ(loops.size(), 1u);
   EXPECT_EQ(loops[0], (std::vector<int>{0, 1, 2}));
 }
@@ -117,7 +119,7 @@ TEST(MeshTopology, BowTieGivesTwoLoops) {
   // Two triangles touching at vertex 0 only: the walk turns around 0's fan and keeps them apart.
   Triangles F(2, 3);
   F << 0, 1, 2, 0, 3, 4;
-  const auto loops = oris::boundary_loops(F);
+  const auto loops = oris::importer::boundary_loops(F);
   ASSERT_EQ(loops.size(), 2u);
   EXPECT_EQ(loops[0], (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(loops[1], (std::vector<int>{0, 3, 4}));
@@ -126,11 +128,11 @@ TEST(MeshTopology, BowTieGivesTwoLoops) {
 TEST(MeshTopology, GridWithHoleHasOuterAndHoleLoops) {
   const Grid g = make_grid(7, true);
   EXPECT_EQ(g.F.rows(), 2 * (36 - 4));
-  const auto loops = oris::boundary_loops(g.F);
+  const auto loops = oris::importer::boundary_loops(g.F);
   ASSERT_EQ(loops.size(), 2u);
   EXPECT_EQ(loops[0].size(), 24u);  // 4 x 6 around the outside
   EXPECT_EQ(loops[1].size(), 8u);   // around the 2 x 2 quad hole
-  const CompressedRows adjacency = oris::vertex_adjacency(g.F, g.n * g.n);
+  const CompressedRows adjacency = oris::importer::vertex_adjacency(g.F, g.n * g.n);
   for (const auto& loop : loops) expect_cycle_follows_edges(adjacency, loop);
   for (int v : loops[0]) EXPECT_EQ(g.chebyshev(v), 3);
   for (int v : loops[1]) EXPECT_EQ(g.chebyshev(v), 1);
@@ -146,14 +148,14 @@ TEST(MeshTopology, GridWithHoleHasOuterAndHoleLoops) {
 
 TEST(MeshTopology, RingsAroundTheHoleAreSquares) {
   const Grid g = make_grid(7, true);
-  const CompressedRows adjacency = oris::vertex_adjacency(g.F, g.n * g.n);
-  const auto hole = oris::boundary_loops(g.F)[1];
-  const auto rings = oris::bfs_rings(adjacency, hole, 5);
+  const CompressedRows adjacency = oris::importer::vertex_adjacency(g.F, g.n * g.n);
+  const auto hole = oris::importer::boundary_loops(g.F)[1];
+  const auto rings = oris::importer::bfs_rings(adjacency, hole, 5);
   ASSERT_EQ(rings.size(), 3u);  // the grid ends at Chebyshev distance 3
   for (size_t k = 0; k < rings.size(); ++k) {
     EXPECT_EQ(rings[k].size(), 8 * (k + 1)) << "ring " << k;
     for (int v : rings[k]) EXPECT_EQ(g.chebyshev(v), static_cast<int>(k) + 1);
-    const std::vector<int> cycle = oris::order_ring_into_cycle(adjacency, rings[k]);
+    const std::vector<int> cycle = oris::importer::order_ring_into_cycle(adjacency, rings[k]);
     ASSERT_EQ(cycle.size(), rings[k].size()) << "ring " << k;
     EXPECT_EQ(cycle.front(), *std::min_element(rings[k].begin(), rings[k].end()));
     expect_cycle_follows_edges(adjacency, cycle);
@@ -162,23 +164,23 @@ TEST(MeshTopology, RingsAroundTheHoleAreSquares) {
   // Two rings together are no single cycle.
   std::vector<int> both = rings[0];
   both.insert(both.end(), rings[1].begin(), rings[1].end());
-  EXPECT_TRUE(oris::order_ring_into_cycle(adjacency, both).empty());
+  EXPECT_TRUE(oris::importer::order_ring_into_cycle(adjacency, both).empty());
   // A ring with a gap is no cycle.
   std::vector<int> gap(rings[1].begin() + 1, rings[1].end());
-  EXPECT_TRUE(oris::order_ring_into_cycle(adjacency, gap).empty());
+  EXPECT_TRUE(oris::importer::order_ring_into_cycle(adjacency, gap).empty());
 }
 
 TEST(MeshTopology, GraphDistanceHonoursAllowedVertices) {
   const Grid g = make_grid(7, false);
-  const CompressedRows adjacency = oris::vertex_adjacency(g.F, g.n * g.n);
+  const CompressedRows adjacency = oris::importer::vertex_adjacency(g.F, g.n * g.n);
   const std::vector<int> source{g.at(3, 3)};
-  const std::vector<int> d = oris::graph_distance(adjacency, source);
+  const std::vector<int> d = oris::importer::graph_distance(adjacency, source);
   for (int v = 0; v < g.n * g.n; ++v) EXPECT_EQ(d[static_cast<size_t>(v)], g.chebyshev(v));
   // Only the bottom row (j = 0) and the left column (i = 0) allowed, source at (6, 0).
   std::vector<char> allowed(static_cast<size_t>(g.n * g.n), 0);
   for (int i = 0; i < g.n; ++i) allowed[static_cast<size_t>(g.at(i, 0))] = allowed[static_cast<size_t>(g.at(0, i))] = 1;
   const std::vector<int> from_corner{g.at(6, 0)};
-  const std::vector<int> l = oris::graph_distance(adjacency, from_corner, allowed);
+  const std::vector<int> l = oris::importer::graph_distance(adjacency, from_corner, allowed);
   EXPECT_EQ(l[static_cast<size_t>(g.at(0, 6))], 12);
   EXPECT_EQ(l[static_cast<size_t>(g.at(3, 3))], -1);
 }
@@ -187,8 +189,8 @@ TEST(MeshTopology, SubsetBoundaryIsTheInducedSquare) {
   const Grid g = make_grid(7, false);
   std::vector<char> inner(static_cast<size_t>(g.n * g.n), 0);
   for (int v = 0; v < g.n * g.n; ++v) inner[static_cast<size_t>(v)] = g.chebyshev(v) <= 2;
-  EXPECT_EQ(oris::induced_triangles(g.F, inner).rows(), 2 * 16);
-  const auto loops = oris::boundary_loops_of_subset(g.F, inner);
+  EXPECT_EQ(oris::importer::induced_triangles(g.F, inner).rows(), 2 * 16);
+  const auto loops = oris::importer::boundary_loops_of_subset(g.F, inner);
   ASSERT_EQ(loops.size(), 1u);
   EXPECT_EQ(loops[0].size(), 16u);
   for (int v : loops[0]) EXPECT_EQ(g.chebyshev(v), 2);
@@ -196,8 +198,8 @@ TEST(MeshTopology, SubsetBoundaryIsTheInducedSquare) {
 
 TEST(MeshTopology, ShortestEdgePathGoesAroundTheHole) {
   const Grid g = make_grid(7, true);
-  const CompressedRows adjacency = oris::vertex_adjacency(g.F, g.n * g.n);
-  const std::vector<int> path = oris::shortest_edge_path(adjacency, g.V, g.at(2, 3), g.at(4, 3));
+  const CompressedRows adjacency = oris::importer::vertex_adjacency(g.F, g.n * g.n);
+  const std::vector<int> path = oris::importer::shortest_edge_path(adjacency, g.V, g.at(2, 3), g.at(4, 3));
   ASSERT_EQ(path.size(), 5u);  // around two sides of the hole: 4 unit edges
   EXPECT_EQ(path.front(), g.at(2, 3));
   EXPECT_EQ(path.back(), g.at(4, 3));
@@ -207,12 +209,12 @@ TEST(MeshTopology, ShortestEdgePathGoesAroundTheHole) {
     length += (g.V.row(path[i]) - g.V.row(path[i + 1])).norm();
   }
   EXPECT_DOUBLE_EQ(length, 4.0);
-  EXPECT_EQ(oris::shortest_edge_path(adjacency, g.V, g.at(2, 3), g.at(2, 3)), std::vector<int>{g.at(2, 3)});
-  EXPECT_TRUE(oris::shortest_edge_path(adjacency, g.V, g.at(2, 3), g.at(3, 3)).empty());  // isolated centre
+  EXPECT_EQ(oris::importer::shortest_edge_path(adjacency, g.V, g.at(2, 3), g.at(2, 3)), std::vector<int>{g.at(2, 3)});
+  EXPECT_TRUE(oris::importer::shortest_edge_path(adjacency, g.V, g.at(2, 3), g.at(3, 3)).empty());  // isolated centre
   // Along the bottom row only.
   std::vector<char> row0(static_cast<size_t>(g.n * g.n), 0);
   for (int i = 0; i < g.n; ++i) row0[static_cast<size_t>(g.at(i, 0))] = 1;
-  EXPECT_EQ(oris::shortest_edge_path(adjacency, g.V, g.at(0, 0), g.at(6, 0), row0).size(), 7u);
+  EXPECT_EQ(oris::importer::shortest_edge_path(adjacency, g.V, g.at(0, 0), g.at(6, 0), row0).size(), 7u);
 }
 
 TEST(SphereFit, RecoversAKnownSphereFromACap) {
@@ -226,21 +228,21 @@ TEST(SphereFit, RecoversAKnownSphereFromACap) {
   }
   std::vector<int> all(60);
   for (int i = 0; i < 60; ++i) all[static_cast<size_t>(i)] = i;
-  const oris::SphereFit fit = oris::fit_sphere(V, all);
+  const oris::importer::SphereFit fit = oris::importer::fit_sphere(V, all);
   EXPECT_NEAR((fit.center - centre).norm(), 0.0, 1e-9);
   EXPECT_NEAR(fit.radius, radius, 1e-9);
   EXPECT_LT(fit.rms, 1e-9);
   // A point pushed out by 0.1 shows up in the residual.
   V(0, 2) += 0.1;
-  EXPECT_GT(oris::fit_sphere(V, all).rms, 1e-3);
+  EXPECT_GT(oris::importer::fit_sphere(V, all).rms, 1e-3);
 }
 
 TEST(SphereFit, RejectsCoplanarPoints) {
   const Grid g = make_grid(3, false);
   std::vector<int> all(9);
   for (int i = 0; i < 9; ++i) all[static_cast<size_t>(i)] = i;
-  EXPECT_THROW(oris::fit_sphere(g.V, all), std::invalid_argument);
-  EXPECT_THROW(oris::fit_sphere(g.V, std::vector<int>{0, 1, 2}), std::invalid_argument);
+  EXPECT_THROW(oris::importer::fit_sphere(g.V, all), std::invalid_argument);
+  EXPECT_THROW(oris::importer::fit_sphere(g.V, std::vector<int>{0, 1, 2}), std::invalid_argument);
 }
 
 }  // namespace

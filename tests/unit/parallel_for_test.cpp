@@ -1,6 +1,6 @@
 // parallel_for: every index runs once on the threads asked for, and a job that throws on a worker
 // thread (not the caller's) is rethrown on the caller's thread instead of ending the process.
-#include "oris/importer/parallel_for.h"
+#include "oris/importer/core/parallel_for.h"
 
 #include <gtest/gtest.h>
 
@@ -12,16 +12,18 @@
 #include <thread>
 #include <vector>
 
+using namespace oris::importer;
+
 namespace {
 
 TEST(ParallelFor, RunsEveryIndexOnce) {
   for (const int threads : {1, 2, 7}) {
     std::vector<std::atomic<int>> runs(1000);
-    oris::parallel_for(1000, threads, [&](int i) { ++runs[static_cast<size_t>(i)]; });
+    oris::importer::parallel_for(1000, threads, [&](int i) { ++runs[static_cast<size_t>(i)]; });
     for (const auto& r : runs) ASSERT_EQ(r.load(), 1) << threads << " threads";
   }
   int calls = 0;
-  oris::parallel_for(0, 4, [&](int) { ++calls; });
+  oris::importer::parallel_for(0, 4, [&](int) { ++calls; });
   EXPECT_EQ(calls, 0);
 }
 
@@ -30,7 +32,7 @@ TEST(ParallelFor, UsesTheThreadsAskedForTheCallersAmongThem) {
   std::mutex m;
   std::set<std::thread::id> seen;
   std::atomic<int> waiting{0};
-  oris::parallel_for(2, 2, [&](int) {
+  oris::importer::parallel_for(2, 2, [&](int) {
     {
       const std::lock_guard<std::mutex> lock(m);
       seen.insert(std::this_thread::get_id());
@@ -47,7 +49,7 @@ TEST(ParallelFor, AThrowOnAWorkerThreadReachesTheCaller) {
   const std::thread::id caller = std::this_thread::get_id();
   std::atomic<int> started{0};
   try {
-    oris::parallel_for(64, 4, [&](int) {
+    oris::importer::parallel_for(64, 4, [&](int) {
       ++started;
       if (std::this_thread::get_id() != caller) throw std::runtime_error("step 2 failed on a worker");
       while (started.load() < 2) std::this_thread::yield();  // make sure a worker gets an index
@@ -67,7 +69,7 @@ TEST(ParallelFor, EachWorkerMakesItsOwnStateOnItsOwnThread) {
   std::atomic<int> caller_reports{0}, caller_indices{0};
   std::vector<int> owner(200, -1);
   std::atomic<int> states{0};
-  oris::parallel_for_with_state(
+  oris::importer::parallel_for_with_state(
       200, 3,
       [&] {
         const std::lock_guard<std::mutex> lock(m);
@@ -85,7 +87,7 @@ TEST(ParallelFor, EachWorkerMakesItsOwnStateOnItsOwnThread) {
   EXPECT_EQ(caller_reports.load(), caller_indices.load());
   // One thread: the caller runs every index, so it reports every one.
   int reports = 0;
-  oris::parallel_for_with_state(
+  oris::importer::parallel_for_with_state(
       50, 1, [] { return 0; }, [](int&, int) {}, [&] { ++reports; });
   EXPECT_EQ(reports, 50);
 }

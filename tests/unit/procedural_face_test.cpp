@@ -1,6 +1,6 @@
 // The procedural face rig (make_procedural_face) and its annotation (annotate_procedural): topology,
 // orientation, the shapes' locality and behaviour, and the description's contours, markers and corneas.
-#include "oris/importer/procedural_face.h"
+#include "oris/importer/rig/procedural_face.h"
 
 #include <gtest/gtest.h>
 
@@ -15,23 +15,25 @@
 #include <utility>
 #include <vector>
 
-#include "oris/importer/input_error.h"
+#include "oris/importer/core/input_error.h"
+
+using namespace oris::importer;
 
 namespace {
 
-using oris::BlendshapeRig;
-using oris::RigDescription;
+using oris::importer::BlendshapeRig;
+using oris::importer::RigDescription;
 
 const BlendshapeRig& face() {
-  static const BlendshapeRig rig = oris::make_procedural_face();
+  static const BlendshapeRig rig = oris::importer::make_procedural_face();
   return rig;
 }
 const RigDescription& description() {
-  static const RigDescription desc = oris::annotate_procedural(face());
+  static const RigDescription desc = oris::importer::annotate_procedural(face());
   return desc;
 }
 
-Eigen::Vector3d vertex(const oris::Vertices& v, int i) { return v.row(i).transpose(); }
+Eigen::Vector3d vertex(const oris::importer::Vertices& v, int i) { return v.row(i).transpose(); }
 
 Eigen::VectorXd weights_with(const BlendshapeRig& rig, const std::string& name, double w) {
   Eigen::VectorXd weights = Eigen::VectorXd::Zero(rig.shape_count());
@@ -64,7 +66,7 @@ std::map<std::pair<int, int>, int> directed_edges(const BlendshapeRig& rig, cons
   return edges;
 }
 
-double signed_volume(const oris::Vertices& v, const std::vector<std::array<int, 3>>& tris) {
+double signed_volume(const oris::importer::Vertices& v, const std::vector<std::array<int, 3>>& tris) {
   double vol = 0.0;
   for (const auto& t : tris) vol += vertex(v, t[0]).dot(vertex(v, t[1]).cross(vertex(v, t[2]))) / 6.0;
   return vol;
@@ -127,7 +129,7 @@ const char* const kArkitNames[52] = {
     "mouthPress_L", "mouthPress_R", "mouthStretch_L", "mouthStretch_R", "tongueOut"};
 
 TEST(ProceduralFace, IsDeterministic) {
-  const BlendshapeRig a = oris::make_procedural_face(), b = oris::make_procedural_face();
+  const BlendshapeRig a = oris::importer::make_procedural_face(), b = oris::importer::make_procedural_face();
   ASSERT_EQ(a.vertex_count(), b.vertex_count());
   EXPECT_TRUE(a.neutral == b.neutral);
   EXPECT_TRUE(a.triangles == b.triangles);
@@ -213,7 +215,7 @@ TEST(ProceduralFace, SkinIsAClosedManifoldApartFromTheEyeOpenings) {
   // the mouth cavity), and so does each eyeball.
   std::vector<std::array<int, 3>> closed;
   for (int t : parts.skin_triangles) closed.push_back({rig.triangles(t, 0), rig.triangles(t, 1), rig.triangles(t, 2)});
-  oris::Vertices capped(rig.vertex_count() + 2, 3);
+  oris::importer::Vertices capped(rig.vertex_count() + 2, 3);
   capped.topRows(rig.vertex_count()) = rig.neutral;
   for (size_t l = 0; l < loops.size(); ++l) {
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -242,7 +244,7 @@ TEST(ProceduralFace, EveryShapeIsNonzeroLocalAndDistinct) {
   const RigDescription& desc = description();
   for (int s = 0; s < rig.shape_count(); ++s) {
     const std::string& name = rig.shape_names[static_cast<size_t>(s)];
-    const oris::Vertices& d = rig.deltas[static_cast<size_t>(s)];
+    const oris::importer::Vertices& d = rig.deltas[static_cast<size_t>(s)];
     const Eigen::VectorXd moved = d.rowwise().norm();
     EXPECT_GT(moved.maxCoeff(), 0.1) << name << " moves something by more than 1 mm";
     EXPECT_LT(moved.maxCoeff(), 5.0) << name;
@@ -274,7 +276,7 @@ TEST(ProceduralFace, EveryShapeIsNonzeroLocalAndDistinct) {
 }
 
 // For every vertex, the vertex at its mirror image (-x, y, z).
-std::vector<int> mirror_map(const oris::Vertices& v) {
+std::vector<int> mirror_map(const oris::importer::Vertices& v) {
   std::map<std::array<long, 3>, int> by_position;
   auto key = [](double x, double y, double z) {
     return std::array<long, 3>{std::lround(x * 1e5), std::lround(y * 1e5), std::lround(z * 1e5)};
@@ -301,8 +303,8 @@ TEST(ProceduralFace, LeftAndRightShapesAreMirrorImages) {
     else if (name == "jawRight" || name == "mouthRight") other = name.substr(0, name.size() - 5) + "Left";
     const int t = rig.find_shape(other);
     ASSERT_GE(t, 0) << other;
-    const oris::Vertices& a = rig.deltas[static_cast<size_t>(s)];
-    const oris::Vertices& b = rig.deltas[static_cast<size_t>(t)];
+    const oris::importer::Vertices& a = rig.deltas[static_cast<size_t>(s)];
+    const oris::importer::Vertices& b = rig.deltas[static_cast<size_t>(t)];
     double worst = 0.0;
     for (int i = 0; i < rig.vertex_count(); ++i) {
       const int j = mirror[static_cast<size_t>(i)];
@@ -318,7 +320,7 @@ TEST(ProceduralFace, LidsSlideOverTheEyeballs) {
   const RigDescription& desc = description();
   for (const char* name : {"eyeBlink_L", "eyeBlink_R", "eyeWide_L", "eyeSquint_R", "eyeLookDown_L", "eyeLookIn_R"}) {
     for (double w : {0.0, 0.5, 1.0}) {
-      const oris::Vertices v = rig.evaluate(weights_with(rig, name, w));
+      const oris::importer::Vertices v = rig.evaluate(weights_with(rig, name, w));
       for (const auto& [side, cornea] : desc.eyes)
         for (int i : parts.skin_vertices)
           ASSERT_GE((vertex(v, i) - cornea.center).norm(), cornea.radius) << name << " at " << w << ", vertex " << i;
@@ -328,7 +330,7 @@ TEST(ProceduralFace, LidsSlideOverTheEyeballs) {
   for (const std::string side : {"L", "R"}) {
     const auto& upper = desc.contours.at("lid_upper_" + side).candidates[0];
     const auto& lower = desc.contours.at("lid_lower_" + side).candidates[0];
-    auto gap = [&](const oris::Vertices& v) {
+    auto gap = [&](const oris::importer::Vertices& v) {
       return v(upper.vertices[static_cast<size_t>(upper.middle)], 1) - v(lower.vertices[static_cast<size_t>(lower.middle)], 1);
     };
     EXPECT_GT(gap(rig.neutral), 0.6) << "the eye is open at rest";
@@ -337,7 +339,7 @@ TEST(ProceduralFace, LidsSlideOverTheEyeballs) {
 }
 
 // Lowest point of the upper lip's candidates minus the highest of the lower lip's, at the middle.
-double lip_gap(const oris::Vertices& v, const RigDescription& desc) {
+double lip_gap(const oris::importer::Vertices& v, const RigDescription& desc) {
   double upper = 1e30, lower = -1e30;
   for (const auto& c : desc.contours.at("lip_upper").candidates) upper = std::min(upper, v(c.vertices[static_cast<size_t>(c.middle)], 1));
   for (const auto& c : desc.contours.at("lip_lower").candidates) lower = std::max(lower, v(c.vertices[static_cast<size_t>(c.middle)], 1));
@@ -364,7 +366,7 @@ TEST(ProceduralFace, JawOpensTheMouthAndLipsMeetAtRest) {
 }
 
 // Which candidate has the lowest (upper lip) or highest (lower lip) middle vertex.
-int silhouette_candidate(const oris::Vertices& v, const oris::Contour& contour, bool upper) {
+int silhouette_candidate(const oris::importer::Vertices& v, const oris::importer::Contour& contour, bool upper) {
   int best = 0;
   for (size_t i = 0; i < contour.candidates.size(); ++i) {
     const auto& c = contour.candidates[i];
@@ -432,7 +434,7 @@ TEST(ProceduralFaceAnnotation, CorneasAreTheEyeballs) {
   EXPECT_LT(desc.eyes.at("R").center.x(), -1.0);
   for (const auto& eyeball : parts.eyeball_vertices) {
     const Eigen::Vector3d first = vertex(rig.neutral, *eyeball.begin());
-    const oris::Cornea& cornea = desc.eyes.at(first.x() > 0 ? "L" : "R");
+    const oris::importer::Cornea& cornea = desc.eyes.at(first.x() > 0 ? "L" : "R");
     for (int v : eyeball) EXPECT_NEAR((vertex(rig.neutral, v) - cornea.center).norm(), cornea.radius, 1e-9);
   }
 }
@@ -510,14 +512,14 @@ TEST(ProceduralFaceAnnotation, DescribesTheDeformableFace) {
 TEST(ProceduralFaceAnnotation, RejectsOtherRigs) {
   BlendshapeRig moved = face();
   moved.neutral(123, 1) += 0.05;
-  EXPECT_THROW(oris::annotate_procedural(moved), oris::InputError);
+  EXPECT_THROW(oris::importer::annotate_procedural(moved), oris::importer::InputError);
   BlendshapeRig fewer = face();
   fewer.neutral.conservativeResize(fewer.vertex_count() - 1, 3);
-  EXPECT_THROW(oris::annotate_procedural(fewer), oris::InputError);
+  EXPECT_THROW(oris::importer::annotate_procedural(fewer), oris::importer::InputError);
   // Float32 rounding (a .glb round trip) is accepted.
   BlendshapeRig rounded = face();
   rounded.neutral = rounded.neutral.cast<float>().cast<double>();
-  EXPECT_NO_THROW(oris::annotate_procedural(rounded));
+  EXPECT_NO_THROW(oris::importer::annotate_procedural(rounded));
 }
 
 }  // namespace

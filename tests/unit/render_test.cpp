@@ -20,6 +20,8 @@
 #include "oris/render/render_error.h"
 #include "oris/render/visibility.h"
 
+using namespace oris::importer;
+
 namespace {
 
 using namespace oris::render;
@@ -69,8 +71,8 @@ bool inside_triangle(const Vector2d& p, const std::array<Vector2d, 3>& t, double
 
 // A mesh of triangles whose corners project to the given pixel positions and lie on the tilted plane.
 struct PixelMesh {
-  MeshVertices vertices;
-  MeshTriangles triangles;
+  Vertices vertices;
+  Triangles triangles;
   TriangleLabels labels;
   std::vector<std::array<Vector2d, 3>> pixel_triangles;
 };
@@ -302,7 +304,7 @@ TEST(Render, RowZeroIsTheTop) {
 }
 
 // A UV sphere: (rings - 1) x segments + 2 vertices.
-void make_sphere(const Vector3d& centre, double radius, int rings, int segments, MeshVertices& v, MeshTriangles& f) {
+void make_sphere(const Vector3d& centre, double radius, int rings, int segments, Vertices& v, Triangles& f) {
   const double pi = 3.14159265358979323846;
   v.resize((rings - 1) * segments + 2, 3);
   v.row(0) = (centre + Vector3d(0, radius, 0)).transpose();
@@ -336,8 +338,8 @@ int luminance(const RgbaImage& im, const Vector2d& uv) {
 
 // (e) a lit sphere is brighter where it faces the light.
 TEST(Render, ShadedSphereIsBrighterFacingTheLight) {
-  MeshVertices v;
-  MeshTriangles f;
+  Vertices v;
+  Triangles f;
   const Vector3d centre(0, 0, 10);
   make_sphere(centre, 2.0, 48, 96, v, f);
   const PinholeCamera cam = test_camera();
@@ -465,7 +467,7 @@ TEST(Render, RejectsBadArguments) {
   TriangleLabels too_few(1);
   too_few << 1;
   EXPECT_THROW(gl.render_labels(quad.vertices, quad.triangles, too_few, test_camera()), std::invalid_argument);
-  MeshTriangles bad = quad.triangles;
+  Triangles bad = quad.triangles;
   bad(0, 1) = 99;
   EXPECT_THROW(gl.render_depth(quad.vertices, bad, test_camera()), std::invalid_argument);
   EXPECT_ANY_THROW(gl.render_depth(quad.vertices, quad.triangles, test_camera(20000, 10)));

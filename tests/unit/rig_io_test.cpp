@@ -1,5 +1,6 @@
 // rig_io: glTF rigs saved and loaded back, OBJ meshes and OBJ-per-shape rigs, `oris rig from-obj`.
-#include "oris/importer/rig_io.h"
+#include "oris/importer/formats/rig_gltf_io.h"
+#include "oris/importer/formats/rig_obj_io.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -9,13 +10,15 @@
 #include <fstream>
 #include <string>
 
-#include "oris/importer/input_error.h"
+#include "oris/importer/core/input_error.h"
+
+using namespace oris::importer;
 
 namespace {
 
 namespace fs = std::filesystem;
-using oris::BlendshapeRig;
-using oris::InputError;
+using oris::importer::BlendshapeRig;
+using oris::importer::InputError;
 
 // A fresh folder for one test, removed afterwards.
 struct TempDir {
@@ -60,7 +63,7 @@ BlendshapeRig grid_rig() {
       rig.triangles.row(f++) << a, a + 4, a + 3;
     }
   rig.shape_names = {"jawOpen", "mouthSmile_L", "tongueOut"};
-  rig.deltas.assign(3, oris::Vertices::Zero(9, 3));
+  rig.deltas.assign(3, oris::importer::Vertices::Zero(9, 3));
   rig.deltas[0](4, 2) = -0.5;
   for (int v = 0; v < 9; ++v) rig.deltas[1].row(v) << 0.125 * v, 1.0, -2.0;
   rig.unit_m = 0.01;
@@ -71,15 +74,15 @@ TEST(RigIo, SaveThenLoadGivesTheSameRig) {
   TempDir dir("roundtrip");
   const BlendshapeRig in = grid_rig();
   const std::string path = dir.file("rig.glb");
-  oris::save_rig_glb(in, path, "actor");
-  const BlendshapeRig out = oris::load_rig_gltf(path, "actor");
+  oris::importer::save_rig_glb(in, path, "actor");
+  const BlendshapeRig out = oris::importer::load_rig_gltf(path, "actor");
   EXPECT_EQ(out.neutral, in.neutral);  // values exact in float
   EXPECT_EQ(out.triangles, in.triangles);
   EXPECT_EQ(out.shape_names, in.shape_names);
   ASSERT_EQ(out.deltas.size(), 3u);
   for (size_t s = 0; s < 3; ++s) EXPECT_EQ(out.deltas[s], in.deltas[s]) << in.shape_names[s];
   EXPECT_DOUBLE_EQ(out.unit_m, 0.01);
-  EXPECT_EQ(oris::load_rig_gltf(path).vertex_count(), 9);  // the only mesh, without a name
+  EXPECT_EQ(oris::importer::load_rig_gltf(path).vertex_count(), 9);  // the only mesh, without a name
   // Atomic: nothing but the rig is left in the folder.
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 1);
 }
@@ -87,20 +90,20 @@ TEST(RigIo, SaveThenLoadGivesTheSameRig) {
 TEST(RigIo, ErrorsNameTheFileAndField) {
   TempDir dir("errors");
   const std::string path = dir.file("rig.glb");
-  oris::save_rig_glb(grid_rig(), path);
-  const InputError e = input_error_of([&] { oris::load_rig_gltf(path, "nose"); });
+  oris::importer::save_rig_glb(grid_rig(), path);
+  const InputError e = input_error_of([&] { oris::importer::load_rig_gltf(path, "nose"); });
   EXPECT_EQ(e.file(), path);
   EXPECT_EQ(e.path(), "meshes");
   EXPECT_NE(e.expected().find("'face'"), std::string::npos) << e.what();
 
   const std::string missing = dir.file("missing.glb");
-  EXPECT_EQ(input_error_of([&] { oris::load_rig_gltf(missing); }).file(), missing);
+  EXPECT_EQ(input_error_of([&] { oris::importer::load_rig_gltf(missing); }).file(), missing);
 
   BlendshapeRig bad = grid_rig();
   bad.triangles(3, 1) = 9;
-  EXPECT_EQ(input_error_of([&] { oris::save_rig_glb(bad, dir.file("bad.glb")); }).path(), "rig.triangles[3]");
+  EXPECT_EQ(input_error_of([&] { oris::importer::save_rig_glb(bad, dir.file("bad.glb")); }).path(), "rig.triangles[3]");
   EXPECT_FALSE(fs::exists(dir.path / "bad.glb"));
-  EXPECT_THROW(oris::save_rig_glb(grid_rig(), (dir.path / "no" / "such" / "dir" / "x.glb").string()), InputError);
+  EXPECT_THROW(oris::importer::save_rig_glb(grid_rig(), (dir.path / "no" / "such" / "dir" / "x.glb").string()), InputError);
 }
 
 TEST(ObjIo, TriangulatesQuadsAndNgonsAsFansKeepingTheWinding) {
@@ -123,12 +126,12 @@ TEST(ObjIo, TriangulatesQuadsAndNgonsAsFansKeepingTheWinding) {
                                     "f 2//1 5//1 3//1\n"            // v//vn
                                     "f -5/1 -4/1 -1/1 -2/1 -3/1\n"  // pentagon, relative: 1 2 5 4 3
                                     "l 1 2\n");
-  const oris::ObjMesh mesh = oris::load_obj(path);
+  const oris::importer::ObjMesh mesh = oris::importer::load_obj(path);
   ASSERT_EQ(mesh.positions.rows(), 5);
   EXPECT_EQ(mesh.positions.row(1), Eigen::RowVector3d(1.5, 0, -0.2));
   EXPECT_EQ(mesh.positions.row(2), Eigen::RowVector3d(1, 1, 0));
   EXPECT_EQ(mesh.positions.row(3), Eigen::RowVector3d(0, 1, 0));
-  oris::Triangles expected(6, 3);
+  oris::importer::Triangles expected(6, 3);
   expected << 0, 1, 2,  //
       0, 2, 3,          //
       1, 4, 2,          //
@@ -141,7 +144,7 @@ TEST(ObjIo, TriangulatesQuadsAndNgonsAsFansKeepingTheWinding) {
 TEST(ObjIo, BadRecordsNameTheLine) {
   TempDir dir("objbad");
   auto error = [&](const std::string& text) {
-    return input_error_of([&] { oris::load_obj(dir.file("bad.obj", text)); });
+    return input_error_of([&] { oris::importer::load_obj(dir.file("bad.obj", text)); });
   };
   InputError e = error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n");
   EXPECT_EQ(e.path(), "line 4");
@@ -152,7 +155,7 @@ TEST(ObjIo, BadRecordsNameTheLine) {
   EXPECT_EQ(error("v 0 0 0\nf 1 -2 1\n").path(), "line 2");
   EXPECT_EQ(error("v 0 0 0\nf 1 0 1\n").path(), "line 2");
   EXPECT_EQ(error("# nothing\n").path(), "v");
-  EXPECT_EQ(input_error_of([&] { oris::load_obj(dir.file("absent.obj")); }).file(), dir.file("absent.obj"));
+  EXPECT_EQ(input_error_of([&] { oris::importer::load_obj(dir.file("absent.obj")); }).file(), dir.file("absent.obj"));
 }
 
 const char* kTriangleObj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 4 3\n";
@@ -163,7 +166,7 @@ TEST(ObjIo, ObjRigDeltasAreShapeMinusNeutral) {
   const std::string smile = dir.file("smile.obj", "v 0 0 0\nv 1 0 0.5\nv 0 1 0\nv 1 1 -1\nf 1 2 3\n");
   const std::string blink = dir.file("blink.obj", "v 0.25 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n");
   std::vector<size_t> progress;
-  const BlendshapeRig rig = oris::load_obj_rig(neutral, {smile, blink}, 0.01, [&](size_t done, size_t total) {
+  const BlendshapeRig rig = oris::importer::load_obj_rig(neutral, {smile, blink}, 0.01, [&](size_t done, size_t total) {
     EXPECT_EQ(total, 3u);
     progress.push_back(done);
   });
@@ -181,7 +184,7 @@ TEST(ObjIo, ObjRigVertexCountMismatchNamesTheShapeAndBothCounts) {
   TempDir dir("objmismatch");
   const std::string neutral = dir.file("neutral.obj", kTriangleObj);
   const std::string short_shape = dir.file("jawOpen.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
-  const InputError e = input_error_of([&] { oris::load_obj_rig(neutral, {short_shape}, 1.0); });
+  const InputError e = input_error_of([&] { oris::importer::load_obj_rig(neutral, {short_shape}, 1.0); });
   EXPECT_EQ(e.file(), short_shape);
   EXPECT_NE(e.expected().find("4 vertices like the neutral"), std::string::npos) << e.what();
   EXPECT_NE(e.expected().find("found 3"), std::string::npos) << e.what();
@@ -198,7 +201,7 @@ TEST(RigFromObjCli, WritesAGlbWithTheShapesInOrder) {
   const std::string out = (dir.path / "out" / "rig.glb").string();
   const std::string base = std::string(exe) + " rig from-obj " + dir.path.string() + " --neutral neutral.obj --quiet";
   ASSERT_EQ(std::system((base + " --unit-m 0.01 --out " + out + " > /dev/null").c_str()), 0);
-  BlendshapeRig rig = oris::load_rig_gltf(out);
+  BlendshapeRig rig = oris::importer::load_rig_gltf(out);
   EXPECT_EQ(rig.shape_names, (std::vector<std::string>{"a", "b"}));  // default: sorted, neutral left out
   EXPECT_EQ(rig.deltas[0](1, 2), 2.0);
   EXPECT_EQ(rig.deltas[1](0, 2), 1.0);
@@ -206,18 +209,18 @@ TEST(RigFromObjCli, WritesAGlbWithTheShapesInOrder) {
 
   dir.file("list.txt", "# the order I want\nb\na.obj\n");
   ASSERT_EQ(std::system((base + " --shapes @" + dir.file("list.txt") + " --out " + out + " > /dev/null").c_str()), 0);
-  rig = oris::load_rig_gltf(out);
+  rig = oris::importer::load_rig_gltf(out);
   EXPECT_EQ(rig.shape_names, (std::vector<std::string>{"b", "a"}));
   EXPECT_DOUBLE_EQ(rig.unit_m, 1.0);
 
   ASSERT_EQ(std::system((base + " --shapes a --mesh-name head --out " + out + " > /dev/null").c_str()), 0);
-  EXPECT_EQ(oris::load_rig_gltf(out, "head").shape_names, (std::vector<std::string>{"a"}));
+  EXPECT_EQ(oris::importer::load_rig_gltf(out, "head").shape_names, (std::vector<std::string>{"a"}));
 
   // Bad input exits 1 and leaves the old output; bad usage exits 2.
   dir.file("c.obj", "v 0 0 0\n");
   const int bad = std::system((base + " --shapes a,c --out " + out + " 2> /dev/null").c_str());
   EXPECT_EQ(WEXITSTATUS(bad), 1);
-  EXPECT_EQ(oris::load_rig_gltf(out, "head").shape_names, (std::vector<std::string>{"a"}));
+  EXPECT_EQ(oris::importer::load_rig_gltf(out, "head").shape_names, (std::vector<std::string>{"a"}));
   EXPECT_EQ(WEXITSTATUS(std::system((base + " 2> /dev/null").c_str())), 2);  // no --out
 }
 

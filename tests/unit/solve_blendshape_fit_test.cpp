@@ -4,16 +4,17 @@
 
 #include <Eigen/Dense>
 
-#include "oris/importer/input_error.h"
-#include "oris/importer/procedural_face.h"
-#include "oris/importer/solve_blendshape_fit.h"
-#include "oris/importer/triangulate.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/rig/procedural_face.h"
+#include "oris/importer/solve/blendshape_fit.h"
+#include "oris/importer/core/triangulate.h"
 #include "oris/synth/helmet_cameras.h"
 #include "procedural_setup.h"
 
 namespace {
 
 using namespace oris;
+using namespace oris::importer;
 
 using test::ProceduralSetup;
 const ProceduralSetup& setup() { return test::procedural_setup(); }

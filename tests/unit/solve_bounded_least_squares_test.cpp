@@ -7,11 +7,12 @@
 #include <limits>
 #include <random>
 
-#include "oris/importer/solve_bounded_least_squares.h"
+#include "oris/importer/solve/bounded_least_squares.h"
 
 namespace {
 
 using namespace oris;
+using namespace oris::importer;
 
 struct Problem {
   Eigen::MatrixXd A;

@@ -15,11 +15,11 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "oris/importer/procedural_face.h"
-#include "oris/importer/solve_contour_correspondence.h"
-#include "oris/importer/solve_eyelid_cornea.h"
-#include "oris/importer/solve_silhouette.h"
-#include "oris/importer/triangulate.h"
+#include "oris/importer/rig/procedural_face.h"
+#include "oris/importer/solve/contour_correspondence.h"
+#include "oris/importer/solve/eyelid_cornea.h"
+#include "oris/importer/solve/silhouette.h"
+#include "oris/importer/core/triangulate.h"
 #include "oris/render/camera.h"
 #include "oris/synth/helmet_cameras.h"
 #include "oris/synth/synthesize.h"
@@ -27,6 +27,7 @@
 namespace {
 
 using namespace oris;
+using namespace oris::importer;
 
 // A UV sphere of radius 1 about the origin, axis +Z: `rings` latitude loops (rings odd, so the middle
 // one, index rings / 2, is the equator z = 0) of `segments` vertices, plus the two poles (last two
@@ -131,7 +132,7 @@ TEST(SolveSilhouette, ProjectionCentreIsTheCameraCentre) {
 struct ProceduralFace {
   BlendshapeRig rig = make_procedural_face();
   RigDescription desc = annotate_procedural(rig);
-  std::vector<Camera> cameras = default_helmet_cameras(rig, desc);
+  std::vector<Camera> cameras = synth::default_helmet_cameras(rig, desc);
   synth::SynthScene scene = synth::make_synth_scene(rig, desc, cameras, "procedural");
   ContourSetup setup = make_contour_setup(rig.neutral, rig.triangles, desc);
   Vertices pose(const std::map<std::string, double>& weights) const {

@@ -12,42 +12,44 @@
 #include <stdexcept>
 #include <thread>
 
-#include "oris/importer/input_error.h"
-#include "oris/importer/procedural_face.h"
-#include "oris/importer/solve_corrective.h"
-#include "oris/importer/triangulate.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/rig/procedural_face.h"
+#include "oris/importer/solve/corrective_solver.h"
+#include "oris/importer/core/triangulate.h"
 #include "oris/synth/helmet_cameras.h"
+
+using namespace oris::importer;
 
 namespace {
 
-using oris::PointConstraint;
-using oris::Vertices;
+using oris::importer::PointConstraint;
+using oris::importer::Vertices;
 
 struct Scene {
-  oris::BlendshapeRig rig;
-  oris::RigDescription desc;
-  std::vector<oris::Camera> cameras;
+  oris::importer::BlendshapeRig rig;
+  oris::importer::RigDescription desc;
+  std::vector<oris::importer::Camera> cameras;
   std::vector<int> hint;  // marker triangles and contour candidates
-  std::unique_ptr<oris::CorrectiveSolver> solver;
+  std::unique_ptr<oris::importer::CorrectiveSolver> solver;
 };
 
 Scene& scene() {
   static Scene* s = [] {
     auto* sc = new Scene;
-    sc->rig = oris::make_procedural_face();
-    sc->desc = oris::annotate_procedural(sc->rig);
-    sc->cameras = oris::default_helmet_cameras(sc->rig, sc->desc);
+    sc->rig = oris::importer::make_procedural_face();
+    sc->desc = oris::importer::annotate_procedural(sc->rig);
+    sc->cameras = oris::synth::default_helmet_cameras(sc->rig, sc->desc);
     for (const auto& m : sc->desc.markers) sc->hint.insert(sc->hint.end(), m.vertices.begin(), m.vertices.end());
     for (const auto& [name, contour] : sc->desc.contours)
       for (const auto& candidate : contour.candidates) sc->hint.insert(sc->hint.end(), candidate.vertices.begin(), candidate.vertices.end());
-    sc->solver = std::make_unique<oris::CorrectiveSolver>(sc->rig.neutral, sc->rig.triangles, *sc->desc.corrective_vertices,
+    sc->solver = std::make_unique<oris::importer::CorrectiveSolver>(sc->rig.neutral, sc->rig.triangles, *sc->desc.corrective_vertices,
                                                           sc->desc.fixed_vertices, 1.0, sc->hint);
     return sc;
   }();
   return *s;
 }
 
-Eigen::Vector3d surface_point(const Vertices& v, const oris::MarkerPoint& m) {
+Eigen::Vector3d surface_point(const Vertices& v, const oris::importer::MarkerPoint& m) {
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
   for (int k = 0; k < 3; ++k) x += m.weights[static_cast<size_t>(k)] * v.row(m.vertices[static_cast<size_t>(k)]).transpose();
   return x;
@@ -59,17 +61,17 @@ std::vector<PointConstraint> constraints_on(const Scene& s, const Vertices& v, d
                                                  unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> px(-pixel_noise, pixel_noise), pt(-point_noise, point_noise);
-  const oris::CorrectiveWeights w;
+  const oris::importer::CorrectiveWeights w;
   std::vector<PointConstraint> out;
   const size_t markers = std::min<size_t>(100, s.desc.markers.size());
   for (size_t i = 0; i < markers; ++i) {
-    const oris::MarkerPoint& m = s.desc.markers[i];
+    const oris::importer::MarkerPoint& m = s.desc.markers[i];
     const Eigen::Vector3d x = surface_point(v, m);
-    for (const oris::Camera& cam : s.cameras)
-      out.push_back(oris::pixel_constraint(m.vertices, m.weights, oris::project(cam.projection, x) + Eigen::Vector2d(px(rng), px(rng)),
+    for (const oris::importer::Camera& cam : s.cameras)
+      out.push_back(oris::importer::pixel_constraint(m.vertices, m.weights, oris::importer::project(cam.projection, x) + Eigen::Vector2d(px(rng), px(rng)),
                                            cam.projection, w.markers));
     if (i < 60)
-      out.push_back(oris::point_constraint(m.vertices, m.weights, x + Eigen::Vector3d(pt(rng), pt(rng), pt(rng)), w.bundles));
+      out.push_back(oris::importer::point_constraint(m.vertices, m.weights, x + Eigen::Vector3d(pt(rng), pt(rng), pt(rng)), w.bundles));
   }
   for (const auto& [name, contour] : s.desc.contours) {
     const std::vector<int>& chain = contour.candidates.front().vertices;
@@ -78,10 +80,10 @@ std::vector<PointConstraint> constraints_on(const Scene& s, const Vertices& v, d
       const int vertex = chain[i];
       const Eigen::Vector3d x = v.row(vertex).transpose();
       if (lid) {
-        out.push_back(oris::point_constraint({vertex, 0, 0}, {1.0, 0, 0}, x + Eigen::Vector3d(pt(rng), pt(rng), pt(rng)), w.lids));
+        out.push_back(oris::importer::point_constraint({vertex, 0, 0}, {1.0, 0, 0}, x + Eigen::Vector3d(pt(rng), pt(rng), pt(rng)), w.lids));
       } else {
-        const oris::Camera& cam = s.cameras[i % s.cameras.size()];
-        out.push_back(oris::pixel_constraint({vertex, 0, 0}, {1.0, 0, 0}, oris::project(cam.projection, x) + Eigen::Vector2d(px(rng), px(rng)),
+        const oris::importer::Camera& cam = s.cameras[i % s.cameras.size()];
+        out.push_back(oris::importer::pixel_constraint({vertex, 0, 0}, {1.0, 0, 0}, oris::importer::project(cam.projection, x) + Eigen::Vector2d(px(rng), px(rng)),
                                              cam.projection, w.curves));
       }
     }
@@ -124,7 +126,7 @@ TEST(SolveCorrective, FastSolveMatchesDirectLdltAndSparseQrOnTheMouth) {
       if (inside[static_cast<size_t>(a)] && !inside[static_cast<size_t>(b)]) border.insert(a);
     }
   ASSERT_FALSE(border.empty());
-  oris::CorrectiveSolver solver(s.rig.neutral, s.rig.triangles, mouth, {border.begin(), border.end()}, 1.0, s.hint);
+  oris::importer::CorrectiveSolver solver(s.rig.neutral, s.rig.triangles, mouth, {border.begin(), border.end()}, 1.0, s.hint);
   const Vertices blend = blend_of(s, 11);
   const std::vector<PointConstraint> constraints = constraints_on(s, blend, 3.0, 0.1, 12);
   const Vertices fast = solver.solve(blend, constraints);
@@ -149,7 +151,7 @@ TEST(SolveCorrective, FastSolveMatchesDirectOnVerticesOutsideTheHint) {
     const std::array<double, 3> w{0.2, 0.3, 0.5};
     Eigen::Vector3d x = Eigen::Vector3d::Zero();
     for (int k = 0; k < 3; ++k) x += w[static_cast<size_t>(k)] * blend.row(v[static_cast<size_t>(k)]).transpose();
-    constraints.push_back(oris::point_constraint(v, w, x + Eigen::Vector3d(0.05, -0.02, 0.03), 1.0));
+    constraints.push_back(oris::importer::point_constraint(v, w, x + Eigen::Vector3d(0.05, -0.02, 0.03), 1.0));
   }
   std::vector<int> touched;
   for (const PointConstraint& c : constraints) touched.insert(touched.end(), c.vertices.begin(), c.vertices.end());
@@ -201,7 +203,7 @@ TEST(SolveCorrective, SinglePullMovesItsVertexAndDecaysAlongAPathAway) {
   const int pulled = lip[lip.size() / 2];
   const Eigen::Vector3d offset(0.0, 0.0, 0.3);  // rig units (3 mm)
   const Vertices dv = s.solver->solve(
-      blend, {oris::point_constraint({pulled, 0, 0}, {1.0, 0, 0}, blend.row(pulled).transpose() + offset, 1.0)});
+      blend, {oris::importer::point_constraint({pulled, 0, 0}, {1.0, 0, 0}, blend.row(pulled).transpose() + offset, 1.0)});
   const Eigen::Vector3d moved = dv.row(pulled).transpose();
   EXPECT_GT(moved.dot(offset), 0.0);
   EXPECT_LT((moved - offset).norm(), offset.norm());
@@ -242,12 +244,12 @@ TEST(SolveCorrective, PieceWithoutFixedVertexIsDampedAndStillExact) {
   // Two separate triangles: the first has a fixed vertex, the second floats (damped).
   Vertices v(6, 3);
   v << 0, 0, 0, 1, 0, 0, 0, 1, 0, 5, 0, 0, 6, 0, 0, 5, 1, 0;
-  oris::Triangles f(2, 3);
+  oris::importer::Triangles f(2, 3);
   f << 0, 1, 2, 3, 4, 5;
-  oris::CorrectiveSolver solver(v, f, {}, {0}, 1.0, {1, 2, 4});
+  oris::importer::CorrectiveSolver solver(v, f, {}, {0}, 1.0, {1, 2, 4});
   const std::vector<PointConstraint> c = {
-      oris::point_constraint({1, 2, 0}, {0.5, 0.5, 0}, Eigen::Vector3d(0.5, 0.5, 0.4), 1.0),
-      oris::point_constraint({4, 0, 0}, {1.0, 0, 0}, Eigen::Vector3d(6, 0, 1), 1.0)};
+      oris::importer::point_constraint({1, 2, 0}, {0.5, 0.5, 0}, Eigen::Vector3d(0.5, 0.5, 0.4), 1.0),
+      oris::importer::point_constraint({4, 0, 0}, {1.0, 0, 0}, Eigen::Vector3d(6, 0, 1), 1.0)};
   const Vertices fast = solver.solve(v, c), direct = solver.solve_direct(v, c), qr = solver.solve_qr(v, c);
   EXPECT_TRUE(fast.allFinite());
   EXPECT_LT(relative(fast, direct), 1e-6);
@@ -260,13 +262,13 @@ TEST(SolveCorrective, InverseDepthScalesAPixelConstraintsEnergyByItsSquare) {
   // omega |d r|^2 = (omega d^2) |r|^2: the same minimizer. A 3D constraint ignores inverse_depth.
   Scene& s = scene();
   const Vertices blend = blend_of(s, 21);
-  const oris::MarkerPoint& m = s.desc.markers.front();
-  const oris::Projection& P = s.cameras.front().projection;
-  const Eigen::Vector2d pixel = oris::project(P, surface_point(blend, m)) + Eigen::Vector2d(4.0, -3.0);
-  PointConstraint scaled = oris::pixel_constraint(m.vertices, m.weights, pixel, P, 0.5);
+  const oris::importer::MarkerPoint& m = s.desc.markers.front();
+  const oris::importer::Projection& P = s.cameras.front().projection;
+  const Eigen::Vector2d pixel = oris::importer::project(P, surface_point(blend, m)) + Eigen::Vector2d(4.0, -3.0);
+  PointConstraint scaled = oris::importer::pixel_constraint(m.vertices, m.weights, pixel, P, 0.5);
   scaled.inverse_depth = 0.1;
-  const PointConstraint folded = oris::pixel_constraint(m.vertices, m.weights, pixel, P, 0.5 * 0.1 * 0.1);
-  PointConstraint bundle = oris::point_constraint(m.vertices, m.weights, surface_point(blend, m) + Eigen::Vector3d(0.1, 0, 0), 0.5);
+  const PointConstraint folded = oris::importer::pixel_constraint(m.vertices, m.weights, pixel, P, 0.5 * 0.1 * 0.1);
+  PointConstraint bundle = oris::importer::point_constraint(m.vertices, m.weights, surface_point(blend, m) + Eigen::Vector3d(0.1, 0, 0), 0.5);
   PointConstraint bundle_with_depth = bundle;
   bundle_with_depth.inverse_depth = 7.0;
   const Vertices a = s.solver->solve(blend, {scaled, bundle_with_depth});
@@ -276,7 +278,7 @@ TEST(SolveCorrective, InverseDepthScalesAPixelConstraintsEnergyByItsSquare) {
   EXPECT_LT(relative(a, b), 1e-9);
   EXPECT_LT(relative(a, b_direct), 1e-6);
   // And the depth matters: alone, the pixel row with energy weight 0.5 pulls further than with 0.5 x 0.01.
-  const Vertices unscaled = s.solver->solve(blend, {oris::pixel_constraint(m.vertices, m.weights, pixel, P, 0.5)});
+  const Vertices unscaled = s.solver->solve(blend, {oris::importer::pixel_constraint(m.vertices, m.weights, pixel, P, 0.5)});
   EXPECT_GT(unscaled.norm(), (1.0 + 1e-6) * s.solver->solve(blend, {scaled}).norm());
 }
 
@@ -284,11 +286,11 @@ TEST(SolveCorrective, SolveNeedsPreparedVertices) {
   // A strip of two triangles, vertex 0 fixed, nothing cached at construction.
   Vertices v(4, 3);
   v << 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0;
-  oris::Triangles f(2, 3);
+  oris::importer::Triangles f(2, 3);
   f << 0, 1, 2, 1, 3, 2;
-  oris::CorrectiveSolver solver(v, f, {}, {0}, 1.0);
+  oris::importer::CorrectiveSolver solver(v, f, {}, {0}, 1.0);
   EXPECT_EQ(solver.cached_count(), 0);
-  const std::vector<PointConstraint> c = {oris::point_constraint({3, 0, 0}, {1.0, 0, 0}, Eigen::Vector3d(1, 1, 0.5), 1.0)};
+  const std::vector<PointConstraint> c = {oris::importer::point_constraint({3, 0, 0}, {1.0, 0, 0}, Eigen::Vector3d(1, 1, 0.5), 1.0)};
   try {
     (void)solver.solve(v, c);
     ADD_FAILURE() << "expected std::logic_error";
@@ -303,12 +305,12 @@ TEST(SolveCorrective, SolveNeedsPreparedVertices) {
   const Vertices fast = solver.solve(v, c);
   ASSERT_GT(fast.norm(), 1e-3);
   EXPECT_LT(relative(fast, solver.solve_direct(v, c)), 1e-6);
-  EXPECT_THROW(solver.prepare({4}), oris::InputError);
+  EXPECT_THROW(solver.prepare({4}), oris::importer::InputError);
 }
 
 TEST(SolveCorrective, ConcurrentSolvesMatchSequentialBitForBit) {
   Scene& s = scene();
-  const oris::CorrectiveSolver& solver = *s.solver;
+  const oris::importer::CorrectiveSolver& solver = *s.solver;
   constexpr int kFrames = 4;
   std::vector<Vertices> blends;
   std::vector<std::vector<PointConstraint>> constraints;
@@ -336,12 +338,12 @@ TEST(SolveCorrective, ConcurrentSolvesMatchSequentialBitForBit) {
 TEST(SolveCorrective, EverythingFixedGivesZero) {
   Vertices v(3, 3);
   v << 0, 0, 0, 1, 0, 0, 0, 1, 0;
-  oris::Triangles f(1, 3);
+  oris::importer::Triangles f(1, 3);
   f << 0, 1, 2;
-  oris::CorrectiveSolver solver(v, f, {0, 1, 2}, {0, 1, 2});
+  oris::importer::CorrectiveSolver solver(v, f, {0, 1, 2}, {0, 1, 2});
   EXPECT_EQ(solver.free_count(), 0);
   const std::vector<PointConstraint> c = {
-      oris::point_constraint({0, 1, 2}, {0.3, 0.3, 0.4}, Eigen::Vector3d(1, 1, 1), 1.0)};
+      oris::importer::point_constraint({0, 1, 2}, {0.3, 0.3, 0.4}, Eigen::Vector3d(1, 1, 1), 1.0)};
   EXPECT_EQ(solver.solve(v, c).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(solver.solve_qr(v, c).cwiseAbs().maxCoeff(), 0.0);
 }
@@ -349,22 +351,22 @@ TEST(SolveCorrective, EverythingFixedGivesZero) {
 TEST(SolveCorrective, BadInputThrows) {
   Vertices v(3, 3);
   v << 0, 0, 0, 1, 0, 0, 0, 1, 0;
-  oris::Triangles f(1, 3);
+  oris::importer::Triangles f(1, 3);
   f << 0, 1, 2;
-  EXPECT_THROW(oris::CorrectiveSolver(v, f, {0, 1, 5}, {0}), oris::InputError);
-  EXPECT_THROW(oris::CorrectiveSolver(v, f, {}, {0}, -1.0), oris::InputError);
-  oris::CorrectiveSolver solver(v, f, {}, {0}, 1.0, {0, 1, 2});
-  EXPECT_THROW(oris::CorrectiveSolver(v, f, {}, {0}, 1.0, {3}), oris::InputError);
-  EXPECT_THROW(solver.solve(v, {oris::point_constraint({9, 0, 0}, {1, 0, 0}, Eigen::Vector3d::Zero(), 1.0)}),
-               oris::InputError);
-  EXPECT_THROW(solver.solve(v, {oris::point_constraint({1, 0, 0}, {1, 0, 0}, Eigen::Vector3d::Zero(), -2.0)}),
-               oris::InputError);
-  PointConstraint bad_depth = oris::pixel_constraint({1, 0, 0}, {1, 0, 0}, Eigen::Vector2d::Zero(), oris::Projection::Identity(), 1.0);
+  EXPECT_THROW(oris::importer::CorrectiveSolver(v, f, {0, 1, 5}, {0}), oris::importer::InputError);
+  EXPECT_THROW(oris::importer::CorrectiveSolver(v, f, {}, {0}, -1.0), oris::importer::InputError);
+  oris::importer::CorrectiveSolver solver(v, f, {}, {0}, 1.0, {0, 1, 2});
+  EXPECT_THROW(oris::importer::CorrectiveSolver(v, f, {}, {0}, 1.0, {3}), oris::importer::InputError);
+  EXPECT_THROW(solver.solve(v, {oris::importer::point_constraint({9, 0, 0}, {1, 0, 0}, Eigen::Vector3d::Zero(), 1.0)}),
+               oris::importer::InputError);
+  EXPECT_THROW(solver.solve(v, {oris::importer::point_constraint({1, 0, 0}, {1, 0, 0}, Eigen::Vector3d::Zero(), -2.0)}),
+               oris::importer::InputError);
+  PointConstraint bad_depth = oris::importer::pixel_constraint({1, 0, 0}, {1, 0, 0}, Eigen::Vector2d::Zero(), oris::importer::Projection::Identity(), 1.0);
   bad_depth.inverse_depth = std::nan("");
-  EXPECT_THROW(solver.solve(v, {bad_depth}), oris::InputError);
-  EXPECT_THROW(solver.solve(Vertices::Zero(2, 3), {}), oris::InputError);
+  EXPECT_THROW(solver.solve(v, {bad_depth}), oris::importer::InputError);
+  EXPECT_THROW(solver.solve(Vertices::Zero(2, 3), {}), oris::importer::InputError);
   // A slot with weight 0 is unused: its index is not checked.
-  EXPECT_NO_THROW(solver.solve(v, {oris::point_constraint({1, 99, -5}, {1, 0, 0}, Eigen::Vector3d(1, 0, 1), 1.0)}));
+  EXPECT_NO_THROW(solver.solve(v, {oris::importer::point_constraint({1, 99, -5}, {1, 0, 0}, Eigen::Vector3d(1, 0, 1), 1.0)}));
 }
 
 }  // namespace

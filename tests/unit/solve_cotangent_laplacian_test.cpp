@@ -7,14 +7,16 @@
 #include <map>
 #include <random>
 
-#include "oris/importer/input_error.h"
-#include "oris/importer/procedural_face.h"
-#include "oris/importer/solve_cotangent_laplacian.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/rig/procedural_face.h"
+#include "oris/importer/solve/cotangent_laplacian.h"
+
+using namespace oris::importer;
 
 namespace {
 
-using oris::Triangles;
-using oris::Vertices;
+using oris::importer::Triangles;
+using oris::importer::Vertices;
 
 // An n x n grid in a tilted plane, interior vertices jittered (many obtuse triangles), diagonals alternating.
 void jittered_plane(int n, Vertices& v, Triangles& f, std::vector<char>& interior) {
@@ -93,7 +95,7 @@ TEST(SolveCotangentLaplacian, LinearFieldIsHarmonicOnAnIrregularPlanarMesh) {
   Triangles f;
   std::vector<char> interior;
   jittered_plane(12, v, f, interior);
-  const Eigen::SparseMatrix<double> l = oris::cotangent_laplacian(v, f);
+  const Eigen::SparseMatrix<double> l = oris::importer::cotangent_laplacian(v, f);
   // Some triangles really are obtuse (negative cotangents kept).
   int obtuse = 0;
   for (Eigen::Index t = 0; t < f.rows(); ++t)
@@ -125,7 +127,7 @@ TEST(SolveCotangentLaplacian, ConstantIsHarmonicOnASpherePatchAndTheMatrixIsNega
   std::vector<int> patch;
   for (Eigen::Index i = 0; i < v.rows(); ++i)
     if (v(i, 2) > 0.3) patch.push_back(static_cast<int>(i));
-  const Eigen::SparseMatrix<double> l = oris::cotangent_laplacian(v, f, patch);
+  const Eigen::SparseMatrix<double> l = oris::importer::cotangent_laplacian(v, f, patch);
   ASSERT_EQ(l.rows(), static_cast<Eigen::Index>(patch.size()));
   const Eigen::VectorXd lc = l * Eigen::VectorXd::Constant(l.cols(), 2.5);
   EXPECT_LE(lc.cwiseAbs().maxCoeff(), 1e-10);
@@ -138,10 +140,10 @@ TEST(SolveCotangentLaplacian, ConstantIsHarmonicOnASpherePatchAndTheMatrixIsNega
 }
 
 TEST(SolveCotangentLaplacian, ProceduralFaceIsSymmetricWithZeroRowsAndNegativeSemiDefinite) {
-  const oris::BlendshapeRig rig = oris::make_procedural_face();
-  const oris::RigDescription desc = oris::annotate_procedural(rig);
+  const oris::importer::BlendshapeRig rig = oris::importer::make_procedural_face();
+  const oris::importer::RigDescription desc = oris::importer::annotate_procedural(rig);
   ASSERT_TRUE(desc.corrective_vertices.has_value());
-  const Eigen::SparseMatrix<double> l = oris::cotangent_laplacian(rig.neutral, rig.triangles, *desc.corrective_vertices);
+  const Eigen::SparseMatrix<double> l = oris::importer::cotangent_laplacian(rig.neutral, rig.triangles, *desc.corrective_vertices);
   ASSERT_EQ(l.rows(), static_cast<Eigen::Index>(desc.corrective_vertices->size()));
   const Eigen::SparseMatrix<double> asym = l - Eigen::SparseMatrix<double>(l.transpose());
   EXPECT_LE(asym.coeffs().cwiseAbs().maxCoeff(), 1e-12);
@@ -165,7 +167,7 @@ TEST(SolveCotangentLaplacian, TwoEquilateralTrianglesMatchTheHandComputedValues)
   v << 0, 0, 0, 1, 0, 0, 0.5, h, 0, 1.5, h, 0;
   Triangles f(2, 3);
   f << 0, 1, 2, 1, 3, 2;
-  const Eigen::MatrixXd l(oris::cotangent_laplacian(v, f));
+  const Eigen::MatrixXd l(oris::importer::cotangent_laplacian(v, f));
   const double c = 1.0 / std::sqrt(3.0);
   EXPECT_NEAR(l(1, 2), c, 1e-14);        // shared edge: (cot + cot) / 2
   EXPECT_NEAR(l(0, 1), c / 2, 1e-14);    // border edges: cot / 2
@@ -185,17 +187,17 @@ TEST(SolveCotangentLaplacian, SubsetKeepsOnlyItsTrianglesAndDegenerateTrianglesA
   v << 0, 0, 0, 1, 0, 0, 0.5, h, 0, 1.5, h, 0, 2.0, 0, 0;
   Triangles f(3, 3);
   f << 0, 1, 2, 1, 3, 2, 1, 4, 1;  // the last one is degenerate (a repeated vertex)
-  const Eigen::MatrixXd full(oris::cotangent_laplacian(v, f));
+  const Eigen::MatrixXd full(oris::importer::cotangent_laplacian(v, f));
   EXPECT_TRUE(full.allFinite());
   EXPECT_EQ(full.row(4).cwiseAbs().sum(), 0.0);
   // Only triangle (0, 1, 2) lies inside {2, 0, 1}: rows/columns in the order given.
-  const Eigen::MatrixXd sub(oris::cotangent_laplacian(v, f, {2, 0, 1}));
+  const Eigen::MatrixXd sub(oris::importer::cotangent_laplacian(v, f, {2, 0, 1}));
   const double c = 1.0 / std::sqrt(3.0);
   EXPECT_NEAR(sub(0, 1), c / 2, 1e-14);
   EXPECT_NEAR(sub(1, 2), c / 2, 1e-14);
   EXPECT_NEAR(sub(0, 0), -c, 1e-14);
-  EXPECT_THROW(oris::cotangent_laplacian(v, f, {0, 7}), oris::InputError);
-  EXPECT_THROW(oris::cotangent_laplacian(v, f, {1, 1}), oris::InputError);
+  EXPECT_THROW(oris::importer::cotangent_laplacian(v, f, {0, 7}), oris::importer::InputError);
+  EXPECT_THROW(oris::importer::cotangent_laplacian(v, f, {1, 1}), oris::importer::InputError);
 }
 
 }  // namespace

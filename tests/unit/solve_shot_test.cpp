@@ -17,10 +17,10 @@
 #include <utility>
 #include <vector>
 
-#include "oris/importer/input_error.h"
-#include "oris/importer/solve_shot.h"
-#include "oris/importer/triangulate.h"
-#include "oris/importer/weight_columns.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/solve/shot_solver.h"
+#include "oris/importer/core/triangulate.h"
+#include "oris/importer/formats/weight_columns.h"
 #include "oris/synth/synth_script.h"
 #include "oris/synth/synthesize.h"
 #include "procedural_setup.h"
@@ -28,6 +28,7 @@
 namespace {
 
 using namespace oris;
+using namespace oris::importer;
 
 using test::ProceduralSetup;
 const ProceduralSetup& setup() { return test::procedural_setup(); }

@@ -2,10 +2,12 @@
 // for the same seed (and any thread count), exit codes and messages.
 #include <gtest/gtest.h>
 
-#include "oris/importer/capture_io.h"
-#include "oris/importer/point_cache_io.h"
-#include "oris/importer/weights_csv_io.h"
+#include "oris/importer/formats/capture_io.h"
+#include "oris/importer/formats/point_cache_io.h"
+#include "oris/importer/formats/weights_csv_io.h"
 #include "run_oris.h"
+
+using namespace oris::importer;
 
 namespace {
 
@@ -30,8 +32,8 @@ const SynthInputs& inputs() {
     const auto script = run_oris({"synth", "script", "--out", (s.dir / "script.csv").string()});
     EXPECT_EQ(script.exit_code, 0) << script.err;
     // Frames 140..145 (the mouth opening wide) renumbered from 1001, plus a column no rig shape has.
-    oris::WeightsTable t = oris::read_weights_csv((s.dir / "script.csv").string());
-    oris::WeightsTable slice;
+    oris::importer::WeightsTable t = oris::importer::read_weights_csv((s.dir / "script.csv").string());
+    oris::importer::WeightsTable slice;
     slice.names = t.names;
     slice.names.push_back("notAShape");
     slice.values = Eigen::MatrixXd::Zero(6, static_cast<Eigen::Index>(slice.names.size()));
@@ -39,7 +41,7 @@ const SynthInputs& inputs() {
       slice.frames.push_back(1001 + i);
       slice.values.row(i).head(t.values.cols()) = t.values.row(140 + i);
     }
-    oris::write_weights_csv(slice, s.weights.string());
+    oris::importer::write_weights_csv(slice, s.weights.string());
     return s;
   }();
   return in;
@@ -68,24 +70,24 @@ TEST(SynthCli, WritesTheCaptureAndTheTruthByteIdenticalForTheSameSeed) {
   EXPECT_NE(slurp(a / "capture.json"), slurp(c / "capture.json"));
   EXPECT_EQ(slurp(a / "truth.pc2"), slurp(c / "truth.pc2"));  // the truth does not depend on the seed
 
-  const oris::Capture capture = oris::read_capture((a / "capture.json").string());
+  const oris::importer::Capture capture = oris::importer::read_capture((a / "capture.json").string());
   EXPECT_EQ(capture.first_frame, 1001);
   EXPECT_EQ(capture.frame_count, 6);
   EXPECT_EQ(capture.fps, 30.0);
   ASSERT_EQ(capture.frames.size(), 6u);
   ASSERT_EQ(capture.cameras.size(), 2u);
-  for (const oris::CaptureFrame& f : capture.frames) {
+  for (const oris::importer::CaptureFrame& f : capture.frames) {
     EXPECT_EQ(f.markers.size(), 2u);
     EXPECT_GT(f.bundles.size(), 30u);
     EXPECT_GE(f.curves.size(), 4u);  // both lips in both cameras at least
   }
-  const oris::PointCache pc2 = oris::read_point_cache((a / "truth.pc2").string());
+  const oris::importer::PointCache pc2 = oris::importer::read_point_cache((a / "truth.pc2").string());
   EXPECT_EQ(pc2.start_frame, 1001.0f);
   EXPECT_EQ(pc2.sample_count, 6);
-  const oris::WeightsTable truth = oris::read_weights_csv((a / "truth_weights.csv").string());
+  const oris::importer::WeightsTable truth = oris::importer::read_weights_csv((a / "truth_weights.csv").string());
   EXPECT_EQ(truth.frames.front(), 1001);
   EXPECT_EQ(truth.names.size(), 60u);  // every rig shape, by its rig name
-  EXPECT_EQ(oris::read_cameras((a / "cameras.json").string()).size(), 2u);
+  EXPECT_EQ(oris::importer::read_cameras((a / "cameras.json").string()).size(), 2u);
 }
 
 TEST(SynthCli, CamerasFileReplacesTheHelmetRig) {

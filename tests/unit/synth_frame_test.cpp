@@ -5,9 +5,9 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "oris/importer/capture_io.h"
-#include "oris/importer/procedural_face.h"
-#include "oris/importer/weight_columns.h"
+#include "oris/importer/formats/capture_io.h"
+#include "oris/importer/rig/procedural_face.h"
+#include "oris/importer/formats/weight_columns.h"
 #include "oris/render/png.h"
 #include "oris/synth/curve_tracing.h"
 #include "oris/synth/helmet_cameras.h"
@@ -19,6 +19,7 @@
 namespace {
 
 using namespace oris;
+using namespace oris::importer;
 using namespace oris::synth;
 
 struct Procedural {

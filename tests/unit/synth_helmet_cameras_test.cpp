@@ -4,20 +4,21 @@
 #include <cmath>
 #include <numbers>
 
-#include "oris/importer/procedural_face.h"
+#include "oris/importer/rig/procedural_face.h"
 #include "oris/render/camera.h"
 #include "oris/synth/helmet_cameras.h"
 
 namespace {
 
 using namespace oris;
+using namespace oris::importer;
 
 TEST(HelmetCameras, WideLensesLeftAndRightInFrontOfTheMouth) {
   const BlendshapeRig rig = make_procedural_face();
   const RigDescription desc = annotate_procedural(rig);
-  const std::vector<Camera> cams = default_helmet_cameras(rig, desc);
+  const std::vector<Camera> cams = synth::default_helmet_cameras(rig, desc);
   ASSERT_EQ(cams.size(), 2u);
-  const Eigen::Vector3d mouth = mouth_center(rig, desc);
+  const Eigen::Vector3d mouth = synth::mouth_center(rig, desc);
   for (const Camera& c : cams) {
     EXPECT_EQ(c.width, 1920);
     EXPECT_EQ(c.height, 1080);
@@ -40,7 +41,7 @@ TEST(HelmetCameras, WideLensesLeftAndRightInFrontOfTheMouth) {
 TEST(HelmetCameras, TheWholeFaceIsInBothImages) {
   const BlendshapeRig rig = make_procedural_face();
   const RigDescription desc = annotate_procedural(rig);
-  for (const Camera& c : default_helmet_cameras(rig, desc)) {
+  for (const Camera& c : synth::default_helmet_cameras(rig, desc)) {
     // Every lid and lip candidate vertex (eyes, mouth, both mouth corners) and every marker.
     std::vector<int> vertices;
     for (const auto& [name, contour] : desc.contours)

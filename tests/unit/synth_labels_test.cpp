@@ -1,13 +1,14 @@
 // Face labels of the procedural rig, checked against its geometry.
 #include <gtest/gtest.h>
 
-#include "oris/importer/input_error.h"
-#include "oris/importer/procedural_face.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/rig/procedural_face.h"
 #include "oris/synth/synth_labels.h"
 
 namespace {
 
 using namespace oris;
+using namespace oris::importer;
 using namespace oris::synth;
 using render::FaceLabel;
 

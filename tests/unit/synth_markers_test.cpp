@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "oris/importer/input_error.h"
+#include "oris/importer/core/input_error.h"
 #include "oris/render/camera.h"
 #include "oris/render/offscreen_context.h"
 #include "oris/synth/marker_observation.h"
@@ -11,6 +11,7 @@
 namespace {
 
 using namespace oris;
+using namespace oris::importer;
 using namespace oris::synth;
 
 // A 10 x 10 square at z = 0 facing +Z (two triangles), a 2 x 2 square at z = 1 in front of its

@@ -27,9 +27,9 @@
 #include "golden_compare.h"
 #include "golden_overrides.h"
 #include "oris/gltf/clip.h"
-#include "oris/importer/atomic_file.h"
-#include "oris/importer/overrides_io.h"
-#include "oris/importer/point_cache_io.h"
+#include "oris/importer/core/atomic_file.h"
+#include "oris/importer/formats/overrides_io.h"
+#include "oris/importer/formats/point_cache_io.h"
 #include "oris/loader/load_clip.h"
 #include "oris/render/png.h"
 #include "procedural_runtime_clip.h"
@@ -41,6 +41,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace oris;
+using namespace oris::importer;
 
 constexpr int kWidth = 960, kHeight = 540;
 

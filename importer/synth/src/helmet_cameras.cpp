@@ -5,7 +5,9 @@
 
 #include "oris/render/camera.h"
 
-namespace oris {
+using namespace oris::importer;
+
+namespace oris::synth {
 
 Eigen::Vector3d mouth_center(const BlendshapeRig& rig, const RigDescription& desc) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -56,4 +58,4 @@ std::vector<Camera> default_helmet_cameras(const BlendshapeRig& rig, const RigDe
   return cameras;
 }
 
-}  // namespace oris
+}  // namespace oris::synth

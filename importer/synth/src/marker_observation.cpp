@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "oris/importer/input_error.h"
-#include "oris/importer/triangulate.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/core/triangulate.h"
 #include "oris/render/visibility.h"
+
+using namespace oris::importer;
 
 namespace oris::synth {
 

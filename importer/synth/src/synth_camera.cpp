@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+using namespace oris::importer;
+
 namespace oris::synth {
 
 render::PinholeCamera pinhole_of(const Camera& camera, const Vertices& vertices) {

@@ -6,9 +6,11 @@
 #include <deque>
 #include <limits>
 
-#include "../../src/ict_parts.h"
-#include "../../src/procedural_face_layout.h"
-#include "oris/importer/input_error.h"
+#include "oris/importer/rig/ict_parts.h"
+#include "oris/importer/rig/procedural_face_layout.h"
+#include "oris/importer/core/input_error.h"
+
+using namespace oris::importer;
 
 namespace oris::synth {
 

@@ -3,6 +3,8 @@
 #include "oris/render/overlay.h"
 #include "oris/synth/synth_camera.h"
 
+using namespace oris::importer;
+
 namespace oris::synth {
 
 namespace {

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+using namespace oris::importer;
+
 namespace oris::synth {
 
 namespace {

@@ -10,14 +10,16 @@
 #include <set>
 #include <thread>
 
-#include "../../src/ict_parts.h"
-#include "oris/importer/parallel_for.h"
-#include "oris/importer/sphere_fit.h"
+#include "oris/importer/rig/ict_parts.h"
+#include "oris/importer/core/parallel_for.h"
+#include "oris/importer/core/sphere_fit.h"
 #include "oris/render/camera.h"
 #include "oris/synth/curve_noise.h"
 #include "oris/synth/curve_tracing.h"
 #include "oris/synth/helmet_cameras.h"
 #include "oris/synth/synth_camera.h"
+
+using namespace oris::importer;
 
 namespace oris::synth {
 

@@ -14,7 +14,7 @@
 
 #include <Eigen/Core>
 
-#include "oris/importer/blendshape_rig.h"
+#include "oris/importer/formats/blendshape_rig.h"
 #include "oris/render/offscreen_context.h"
 #include "oris/synth/synth_camera.h"
 
@@ -42,7 +42,7 @@ std::vector<OutlineSample> outline_samples(const render::LabelRender& render, co
 // mesh, rig units; from s = 0 to s = 1): s follows arc length along the chain, 0.5 at chain[middle]
 // when middle >= 0. A sample whose nearest point is an end of the chain (it lies beyond the corner) is
 // dropped.
-void parameterize_along_chain(std::vector<OutlineSample>& samples, const Vertices& vertices,
+void parameterize_along_chain(std::vector<OutlineSample>& samples, const importer::Vertices& vertices,
                               const std::vector<int>& chain, int middle);
 
 // The traced curve: the samples with s in [s_from, s_to], in bins of s about `spacing_px` apart in the

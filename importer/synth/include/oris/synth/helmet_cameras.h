@@ -10,11 +10,11 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "oris/importer/blendshape_rig.h"
-#include "oris/importer/capture.h"
-#include "oris/importer/rig_description.h"
+#include "oris/importer/formats/blendshape_rig.h"
+#include "oris/importer/formats/capture.h"
+#include "oris/importer/formats/rig_description.h"
 
-namespace oris {
+namespace oris::synth {
 
 inline constexpr int kHelmetWidth = 1920, kHelmetHeight = 1080;  // pixels
 inline constexpr double kHelmetFocalPx = 850.0;                  // pixels
@@ -23,11 +23,11 @@ inline constexpr double kHelmetSideCm = 7.0, kHelmetBelowCm = 2.0;
 
 // Rig-space centre of the mouth: the centroid of the lips' first candidates on the neutral (falls back
 // to the "mouth" region, then to the mesh centroid). Rig units.
-Eigen::Vector3d mouth_center(const BlendshapeRig& rig, const RigDescription& desc);
+Eigen::Vector3d mouth_center(const importer::BlendshapeRig& rig, const importer::RigDescription& desc);
 
 // hmc_left (on the actor's left, +X) and hmc_right, for a face looking down +Z with +Y up: 1920x1080,
 // focal length 850 px, 17 cm from the mouth, 7 cm to the side and 2 cm below it, aimed between the
 // mouth and the eyes (40% of the way up).
-std::vector<Camera> default_helmet_cameras(const BlendshapeRig& rig, const RigDescription& desc);
+std::vector<importer::Camera> default_helmet_cameras(const importer::BlendshapeRig& rig, const importer::RigDescription& desc);
 
-}  // namespace oris
+}  // namespace oris::synth

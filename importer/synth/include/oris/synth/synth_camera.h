@@ -2,15 +2,15 @@
 // the mouth and the eyes at high resolution).
 #pragma once
 
-#include "oris/importer/blendshape_rig.h"
-#include "oris/importer/capture.h"
+#include "oris/importer/formats/blendshape_rig.h"
+#include "oris/importer/formats/capture.h"
 #include "oris/render/camera.h"
 
 namespace oris::synth {
 
 // `camera` with near and far depths that bracket `vertices` (rig units): near half the nearest
 // vertex's depth in front of the camera, far twice the farthest's.
-render::PinholeCamera pinhole_of(const Camera& camera, const Vertices& vertices);
+render::PinholeCamera pinhole_of(const importer::Camera& camera, const importer::Vertices& vertices);
 
 // A rectangle of an image, pixels: [x0, x0 + width) x [y0, y0 + height).
 struct ImageCrop {
@@ -23,7 +23,7 @@ render::PinholeCamera crop_camera(const render::PinholeCamera& camera, const Ima
 
 // The bounding box of the projections of `points` (#N x 3, rig units; rows `rows`) grown by `margin_px`
 // and clipped to the image; width 0 when nothing is in front of the camera or inside the image.
-ImageCrop crop_around(const render::PinholeCamera& camera, const Vertices& points, const std::vector<int>& rows,
+ImageCrop crop_around(const render::PinholeCamera& camera, const importer::Vertices& points, const std::vector<int>& rows,
                       double margin_px);
 
 }  // namespace oris::synth

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "oris/importer/blendshape_rig.h"
-#include "oris/importer/rig_description.h"
+#include "oris/importer/formats/blendshape_rig.h"
+#include "oris/importer/formats/rig_description.h"
 #include "oris/render/face_labels.h"
 #include "oris/render/mesh_types.h"
 
@@ -34,14 +34,14 @@ struct OutlineEnds {
 struct FaceLabeling {
   std::string preset;                    // "procedural" or "ict"
   render::TriangleLabels labels;         // #F: a FaceLabel value, or kNotRendered
-  render::MeshTriangles rendered;        // the triangles to render (labels != kNotRendered), #R x 3
+  render::Triangles rendered;        // the triangles to render (labels != kNotRendered), #R x 3
   render::TriangleLabels rendered_labels;  // #R
   std::map<std::string, OutlineEnds> outlines;  // per contour name (kContourNames) the rig has
 };
 
 // Labels for `rig` from its description. Throws InputError naming `file` when the rig is not one of
 // the presets (no labeler knows its lips and lids).
-FaceLabeling label_face(const BlendshapeRig& rig, const RigDescription& desc, const std::string& file);
+FaceLabeling label_face(const importer::BlendshapeRig& rig, const importer::RigDescription& desc, const std::string& file);
 
 // The label image values (FaceLabel) as bits, for the tracer's label sets.
 constexpr std::uint32_t label_bit(render::FaceLabel label) { return 1u << render::label_value(label); }

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "oris/importer/capture.h"
+#include "oris/importer/formats/capture.h"
 #include "oris/render/image.h"
 #include "oris/render/offscreen_context.h"
 #include "oris/synth/synth_camera.h"
@@ -15,7 +15,7 @@ namespace oris::synth {
 
 // Camera `camera_index` of `scene` seeing `vertices`, with what `frame` tracked on it. `crop` (width 0:
 // the whole image) cuts a part out, `scale` enlarges it (integer, >= 1).
-render::RgbaImage synth_picture(const SynthScene& scene, const Vertices& vertices, const CaptureFrame& frame,
+render::RgbaImage synth_picture(const SynthScene& scene, const importer::Vertices& vertices, const importer::CaptureFrame& frame,
                                 size_t camera_index, render::OffscreenContext& gl, const ImageCrop& crop = {},
                                 int scale = 1, const std::string& caption = "");
 

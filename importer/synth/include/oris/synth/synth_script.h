@@ -3,7 +3,7 @@
 // fixed function of the frame, for `scripts/make-bench-cases.sh` (`procedural-demo`) and the tests.
 #pragma once
 
-#include "oris/importer/weights_table.h"
+#include "oris/importer/formats/weights_table.h"
 
 namespace oris::synth {
 
@@ -14,6 +14,6 @@ inline constexpr int kScriptPressedFrame = 175;   // mouthPress_L/R 1: the lips 
 
 // `frame_count` rows from `first_frame` with ARKit columns (eyeBlink_L, ..., mouthRollLower); the script
 // repeats after kScriptFrames frames.
-WeightsTable scripted_performance(int frame_count = kScriptFrames, int first_frame = 1);
+importer::WeightsTable scripted_performance(int frame_count = kScriptFrames, int first_frame = 1);
 
 }  // namespace oris::synth

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "oris/importer/blendshape_rig.h"
-#include "oris/importer/capture.h"
-#include "oris/importer/rig_description.h"
+#include "oris/importer/formats/blendshape_rig.h"
+#include "oris/importer/formats/capture.h"
+#include "oris/importer/formats/rig_description.h"
 #include "oris/render/offscreen_context.h"
 #include "oris/synth/marker_observation.h"
 #include "oris/synth/synth_labels.h"
@@ -43,7 +43,7 @@ struct CurveJob {
 };
 
 struct SynthCamera {
-  Camera camera;
+  importer::Camera camera;
   bool on_actor_left = false;          // camera centre at +X of the mouth: traces s in [0.5, 1] and eye L
   std::vector<CurveJob> curves;
   std::vector<std::vector<int>> crop_vertices;  // per crop (mouth, eye): vertices its render must see
@@ -51,7 +51,7 @@ struct SynthCamera {
 
 // What stays the same over a shot.
 struct SynthScene {
-  const BlendshapeRig* rig = nullptr;
+  const importer::BlendshapeRig* rig = nullptr;
   FaceLabeling labeling;
   std::vector<SkinMarker> markers;
   std::vector<SynthCamera> cameras;
@@ -60,13 +60,13 @@ struct SynthScene {
 
 // The scene of `rig` with `desc` seen by `cameras` (default_helmet_cameras when empty). Throws
 // InputError naming `file` when the rig has no labeler (synth_labels.h) or a marker is bad.
-SynthScene make_synth_scene(const BlendshapeRig& rig, const RigDescription& desc, std::vector<Camera> cameras,
+SynthScene make_synth_scene(const importer::BlendshapeRig& rig, const importer::RigDescription& desc, std::vector<importer::Camera> cameras,
                             const std::string& file);
 
 // What one camera saw on one frame, before noise (for pictures and tests).
 struct CameraFrameDebug {
   std::map<std::string, Eigen::Vector2d> markers;  // noise-free pixels of the visible markers
-  std::vector<CurveTrack> curves;                  // noise-free traced curves
+  std::vector<importer::CurveTrack> curves;                  // noise-free traced curves
 };
 
 // The offscreen contexts of one thread: one for the full-size depth render of the markers and one per
@@ -80,7 +80,7 @@ struct SynthRenderers {
 // The mesh the curve renders see (docs/synth.md): `vertices` (#V x 3, rig units) with, on ICT-FaceKit,
 // each eyeball pressed onto the sphere of its sclera behind the cornea bulge, fitted on this frame
 // (the bulge pokes through ICT's lid mesh where the gaze turns under a lid). Other rigs: unchanged.
-Vertices curve_render_vertices(const SynthScene& scene, const Vertices& vertices);
+importer::Vertices curve_render_vertices(const SynthScene& scene, const importer::Vertices& vertices);
 
 // outline_samples' hidden_depth for `job` (rig units): lids 0.1 mm; ICT's lips -0.2 mm (their edge must
 // be their occluding contour: ICT's closed lips run into each other); other lips infinite.
@@ -89,14 +89,14 @@ double outline_hidden_depth(const SynthScene& scene, const CurveJob& job);
 // One frame: `vertices` is the frame's true mesh (#V x 3, rig units); noise from the streams of
 // `frame_index` (the frame's position in the shot, so a frame's noise does not depend on the others).
 // `debug`, when given, receives each camera's noise-free observations.
-CaptureFrame synthesize_frame(const SynthScene& scene, const Vertices& vertices, int frame_number, int frame_index,
+importer::CaptureFrame synthesize_frame(const SynthScene& scene, const importer::Vertices& vertices, int frame_number, int frame_index,
                               const SynthOptions& options, SynthRenderers& gl,
                               std::vector<CameraFrameDebug>* debug = nullptr);
 
 // Every frame of a shot: `weights` is frames x #S (rig shape order), `frame_numbers` increasing. Frames
 // render on options.threads threads; the result does not depend on the count. `progress(done)` is
 // called from the calling thread as frames finish.
-Capture synthesize_capture(const SynthScene& scene, const Eigen::MatrixXd& weights, const std::vector<int>& frame_numbers,
+importer::Capture synthesize_capture(const SynthScene& scene, const Eigen::MatrixXd& weights, const std::vector<int>& frame_numbers,
                            double fps, const SynthOptions& options,
                            const std::function<void(int frames_done)>& progress = {});
 
