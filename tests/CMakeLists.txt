@@ -32,13 +32,6 @@ target_link_libraries(oris_runtime_tests PRIVATE oris_runtime_internal GTest::gt
 set_target_properties(oris_runtime_tests PROPERTIES CXX_STANDARD 17)
 gtest_discover_tests(oris_runtime_tests DISCOVERY_TIMEOUT 60)
 
-# Shared-data fixture: unpacks ICT-FaceKit into the build tree (never the source tree), then builds its
-# glTF rig and rig description with the `oris` command itself.
-add_test(NAME data.unpack_ict
-         COMMAND ${CMAKE_COMMAND} -DDATA_DIR=${ORIS_DATA_DIR} -DOUT_DIR=${CMAKE_BINARY_DIR}/data
-                 -P ${PROJECT_SOURCE_DIR}/cmake/unpack_ict.cmake)
-set_tests_properties(data.unpack_ict PROPERTIES FIXTURES_SETUP ict_unpacked SKIP_REGULAR_EXPRESSION "SKIPPED:")
-
 # Data tests: ICT-FaceKit and facecap from ../shared/data. Skipped (and saying so) without the data,
 # failed instead when ORIS_REQUIRE_DATA=1.
 file(GLOB ORIS_DATA_TEST_SOURCES CONFIGURE_DEPENDS data/*.cpp)
@@ -54,8 +47,10 @@ if(ORIS_DATA_TEST_SOURCES)
                        DISCOVERY_TIMEOUT 60)
 endif()
 
-# Command-line tests, one file per area.
+# Command-line tests, one file per area: <area>.cmake registers, run_<name>.cmake beside it is a runner
+# script (cmake -P) that a registration names.
 file(GLOB ORIS_CLI_TEST_FILES CONFIGURE_DEPENDS cmake/*.cmake)
+list(FILTER ORIS_CLI_TEST_FILES EXCLUDE REGEX "/run_[^/]*\\.cmake$")
 foreach(f ${ORIS_CLI_TEST_FILES})
   include(${f})
 endforeach()
