@@ -5,6 +5,8 @@
 // of a shot (shot_solver.h), written as the performance clip with its correctives compressed
 // (clip_corrective_encoding.h), and optionally every frame's uncompressed mesh, the weights and a report.
 #include <chrono>
+#include <map>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <cstdio>
@@ -301,6 +303,19 @@ void encode_correctives(gltf::Clip& clip, CorrectiveSpillFile& spill, const Clip
 }
 
 
+// The solver names a bad option by its SolveOptions field (kSolveOptionsSource); `oris solve` names the
+// flag that set it. Other errors pass through as they are.
+[[noreturn]] void rethrow_naming_flags(const InputError& e) {
+  static const std::map<std::string, std::string> kFlags = {
+      {"contour_iterations", "--contour-iterations"}, {"threads", "--threads"},
+      {"smooth", "--smooth"},                         {"ridge", "--weight-ridge"},
+      {"corrective.laplacian", "--laplacian-weight"}, {"holdout_markers", "--holdout-markers"},
+      {"exclude_shapes", "--exclude-shapes"}};
+  if (e.file() != kSolveOptionsSource) throw e;
+  const auto flag = kFlags.find(e.path());
+  throw InputError("options", flag != kFlags.end() ? flag->second : e.path(), e.expected());
+}
+
 }  // namespace
 
 int run_solve(int argc, char** argv) {
@@ -343,7 +358,13 @@ int run_solve(int argc, char** argv) {
   check_capture_frames(frames, desc, capture_path);
   const SolveSpan span = solve_span(capture, frame_range, settings.pre_roll, args, capture_path);
 
-  ShotSolver solver(rig, desc, capture, options, capture_path);
+  std::unique_ptr<ShotSolver> solver_owner;
+  try {
+    solver_owner = std::make_unique<ShotSolver>(rig, desc, capture, options, capture_path);
+  } catch (const InputError& e) {
+    rethrow_naming_flags(e);
+  }
+  ShotSolver& solver = *solver_owner;
   const double setup_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   throw_if_interrupted("oris solve", "during setup, before the first frame");
 

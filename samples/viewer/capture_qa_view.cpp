@@ -70,15 +70,7 @@ out vec4 frag_color;
 void main() { frag_color = vertex_color; }
 )";
 
-void check_gl(const char* step) {
-  const GLenum e = glGetError();
-  if (e == GL_NO_ERROR) return;
-  char code[16];
-  std::snprintf(code, sizeof code, "0x%04x", e);
-  while (glGetError() != GL_NO_ERROR) {
-  }
-  throw std::runtime_error(std::string("Solver QA view: OpenGL error ") + code + " during " + step);
-}
+void check_gl(const char* step) { render::check_gl_error("Solver QA view", step); }
 
 GLuint link_program(const char* vertex, const char* fragment, const char* name) {
   return render::link_gl_program(vertex, fragment, nullptr, "Solver QA view", name);

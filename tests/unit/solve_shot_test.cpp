@@ -513,9 +513,11 @@ TEST(ShotSolver, BadInputThrowsInputError) {
     change(options);
     expect_input_error([&] { ShotSolver solver(s.rig, s.desc, capture, options, file); }, {option});
   };
-  bad_option([](SolveOptions& o) { o.threads = 0; }, "--threads");
-  bad_option([](SolveOptions& o) { o.contour_iterations = 0; }, "--contour-iterations");
-  bad_option([](SolveOptions& o) { o.smooth = -1.0; }, "--smooth");
+  bad_option([](SolveOptions& o) { o.threads = 0; }, "solve options: threads");
+  bad_option([](SolveOptions& o) { o.contour_iterations = 0; }, "solve options: contour_iterations");
+  bad_option([](SolveOptions& o) { o.smooth = -1.0; }, "solve options: smooth");
+  bad_option([](SolveOptions& o) { o.corrective.laplacian = -1.0; }, "solve options: corrective.laplacian");
+  bad_option([](SolveOptions& o) { o.exclude_shapes = {"notAShape"}; }, "solve options: exclude_shapes");
   bad_option([&](SolveOptions& o) { o.holdout_markers = {s.desc.markers[0].name, "notAMarker"}; }, "notAMarker");
 }
 

@@ -11,7 +11,7 @@ std::vector<int> shape_subset(const BlendshapeRig& rig, const std::vector<std::s
   std::vector<bool> keep(static_cast<size_t>(rig.shape_count()), true);
   for (const std::string& name : excluded) {
     const int s = rig.find_shape(name);
-    if (s < 0) throw InputError(file, "--exclude-shapes", "expected shape names of the rig, got \"" + name + "\"");
+    if (s < 0) throw InputError(file, "exclude_shapes", "expected shape names of the rig, got \"" + name + "\"");
     keep[static_cast<size_t>(s)] = false;
   }
   std::vector<int> subset;

@@ -27,7 +27,7 @@ double ms_since(Clock::time_point start) {
 
 void require_weight(double value, const std::string& option) {
   if (!(value >= 0.0) || !std::isfinite(value))
-    throw InputError("options", option, "expected a finite weight >= 0, got " + message_number(value));
+    throw InputError(kSolveOptionsSource, option, "expected a finite weight >= 0, got " + message_number(value));
 }
 
 // Copies of `constraints` with every omega set to `omega` (0: none).
@@ -120,14 +120,14 @@ ShotSolver::ShotSolver(const BlendshapeRig& rig, const RigDescription& desc, con
                        SolveOptions options, const std::string& capture_file)
     : rig_(rig), desc_(desc), capture_(capture), options_(std::move(options)), capture_file_(capture_file) {
   if (options_.contour_iterations < 1)
-    throw InputError("options", "--contour-iterations", "expected at least 1 iteration");
-  if (options_.threads < 1) throw InputError("options", "--threads", "expected at least 1 thread");
-  require_weight(options_.smooth, "--smooth");
-  require_weight(options_.ridge, "--weight-ridge");
+    throw InputError(kSolveOptionsSource, "contour_iterations", "expected at least 1 iteration");
+  if (options_.threads < 1) throw InputError(kSolveOptionsSource, "threads", "expected at least 1 thread");
+  require_weight(options_.smooth, "smooth");
+  require_weight(options_.ridge, "ridge");
   require_weight(options_.fit.markers, "fit.markers");
   require_weight(options_.fit.curves, "fit.curves");
   require_weight(options_.fit.bundles, "fit.bundles");
-  require_weight(options_.corrective.laplacian, "--laplacian-weight");
+  require_weight(options_.corrective.laplacian, "corrective.laplacian");
   require_weight(options_.corrective.markers, "corrective.markers");
   require_weight(options_.corrective.bundles, "corrective.bundles");
   require_weight(options_.corrective.curves, "corrective.curves");
@@ -135,7 +135,7 @@ ShotSolver::ShotSolver(const BlendshapeRig& rig, const RigDescription& desc, con
   for (const std::string& name : options_.holdout_markers) {
     const bool known = std::any_of(desc.markers.begin(), desc.markers.end(),
                                    [&](const MarkerPoint& m) { return m.name == name; });
-    if (!known) throw InputError("options", "--holdout-markers", "expected marker names of the rig, got \"" + name + "\"");
+    if (!known) throw InputError(kSolveOptionsSource, "holdout_markers", "expected marker names of the rig, got \"" + name + "\"");
   }
   holdout_.insert(options_.holdout_markers.begin(), options_.holdout_markers.end());
   validate_capture(capture, capture_file);

@@ -5,9 +5,21 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <cstdio>
+
 #include "oris/render/render_error.h"
 
 namespace oris::render {
+
+void check_gl_error(const std::string& owner, const char* step) {
+  const GLenum e = glGetError();
+  if (e == GL_NO_ERROR) return;
+  char code[16];
+  std::snprintf(code, sizeof code, "0x%04x", e);
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  throw RenderError(owner + ": OpenGL error " + code + " during " + step);
+}
 
 unsigned compile_gl_shader(unsigned kind, const char* source, const std::string& owner, const std::string& name) {
   const GLuint shader = glCreateShader(GLenum(kind));

@@ -23,15 +23,7 @@ namespace oris::render {
 
 namespace {
 
-void check_gl(const char* step) {
-  const GLenum e = glGetError();
-  if (e == GL_NO_ERROR) return;
-  char code[16];
-  std::snprintf(code, sizeof code, "0x%04x", e);
-  while (glGetError() != GL_NO_ERROR) {
-  }
-  throw RenderError(std::string("OpenGL error during GPU morph ") + step + ": " + code);
-}
+void check_gl(const char* step) { render::check_gl_error("GPU morph", step); }
 
 // A program of a vertex shader (and a fragment shader, or nullptr with one transform-feedback varying).
 GLuint link_program(const char* vertex, const char* fragment, const char* feedback_varying, const char* name) {

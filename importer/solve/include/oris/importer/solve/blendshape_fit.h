@@ -18,10 +18,14 @@
 
 namespace oris::importer {
 
-// Indices of the rig's shapes minus `excluded` (names; --exclude-shapes), in rig order. Throws
-// InputError(file, "--exclude-shapes", ...) for a name the rig does not have.
+// The "file" of an InputError about a solve option; its path is the option's field ("threads",
+// "contour_iterations", "fit.markers", "exclude_shapes"), which the command line maps to its flag.
+inline const std::string kSolveOptionsSource = "solve options";
+
+// Indices of the rig's shapes minus `excluded` (names), in rig order. Throws
+// InputError(file, "exclude_shapes", ...) for a name the rig does not have.
 std::vector<int> shape_subset(const BlendshapeRig& rig, const std::vector<std::string>& excluded,
-                              const std::string& file = "--exclude-shapes");
+                              const std::string& file = kSolveOptionsSource);
 
 struct BlendshapeFitOptions {
   double smooth = 0.0;          // lambda: weight of |w - w_prev|^2 (weights are unitless)
