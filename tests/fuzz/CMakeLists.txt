@@ -25,7 +25,7 @@ target_link_options(oris_fuzz_load_clip PRIVATE ${ORIS_FUZZ_FLAGS})
 # the instrumentation (oris_fuzz_importer_readers_lib: the readers and what they need, no solver).
 set(ORIS_FUZZ_READER_SOURCES formats/src/capture_io.cpp formats/src/point_cache_io.cpp formats/src/rig_description_io.cpp
     formats/src/overrides_io.cpp core/src/json_fields.cpp core/src/atomic_file.cpp core/src/commit_group.cpp
-    core/src/temp_file_registry.cpp)
+    core/src/temp_file_registry.cpp core/src/camera_projection.cpp core/src/lens.cpp)
 list(TRANSFORM ORIS_FUZZ_READER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/importer/)
 list(APPEND ORIS_FUZZ_READER_SOURCES ${PROJECT_SOURCE_DIR}/runtime/src/overrides.cpp)  # override_mode_name
 add_library(oris_fuzz_importer_readers_lib STATIC ${ORIS_FUZZ_READER_SOURCES})

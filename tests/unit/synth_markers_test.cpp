@@ -83,7 +83,7 @@ TEST(SynthMarkers, NoiseDropoutAndBundles) {
   for (size_t ci = 0; ci < cams.size(); ++ci) {
     const render::DepthImage depth = gl.render_depth(s.V, s.F, cams[ci]);
     const std::string name = "cam" + std::to_string(ci);
-    cameras.push_back({name, 640, 480, cams[ci].projection});
+    cameras.push_back({name, 640, 480, cams[ci].projection, {}, {}, {}});
     SynthRandom r0(1), r1(2), r2(3);
     clean[name] = observe_markers(s.V, markers, cams[ci], depth, {}, r0);
     noisy[name] = observe_markers(s.V, markers, cams[ci], depth, {0.5, 0.0}, r1);

@@ -14,4 +14,8 @@ Eigen::Vector3d camera_centre(const Projection& P) {
   return -M.partialPivLu().solve(P.col(3));
 }
 
+Projection compose_projection(const Intrinsics& k, const Pose& pose) {
+  return k.matrix() * pose;
+}
+
 }  // namespace oris::importer

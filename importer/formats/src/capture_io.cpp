@@ -12,6 +12,7 @@
 #include "capture_json.h"
 #include "oris/importer/core/json_fields.h"
 #include "oris/importer/core/atomic_file.h"
+#include "oris/importer/core/camera_projection.h"
 #include "oris/importer/core/input_error.h"
 
 namespace oris::importer {
@@ -33,6 +34,10 @@ constexpr double kMinProjectionConditioning = 1e-9;
 constexpr double kPixelReach = 10.0;
 constexpr double kMaxBundleReachM = 10.0;
 constexpr int kMaxImageSide = 65536;
+constexpr double kMaxFocalPx = 1e6;
+constexpr double kMaxDistortionCoefficient = 1000.0;
+constexpr double kRotationTolerance = 1e-6;
+constexpr double kProjectionAgreement = 1e-6;  // relative (formats.md)
 
 std::string frame_path(size_t f) {
   return element_path("frames", f);
@@ -47,17 +52,52 @@ std::string curve_path(size_t f, size_t c) {
 
 namespace {
 
+Projection parse_matrix34(const JsonField& f) {
+  Projection m;
+  f.expect_array_size(3);
+  for (size_t r = 0; r < 3; ++r) {
+    const auto row = f.element(r).as_double_array<4>();
+    for (size_t c = 0; c < 4; ++c) m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = row[c];
+  }
+  return m;
+}
+
+Intrinsics parse_intrinsics(const JsonField& f) {
+  Intrinsics k;
+  k.fx = f.required("fx").as_double();
+  k.fy = f.required("fy").as_double();
+  k.cx = f.required("cx").as_double();
+  k.cy = f.required("cy").as_double();
+  return k;
+}
+
+Distortion parse_distortion(const JsonField& f) {
+  const JsonField model = f.required("model");
+  if (model.as_string() != "brown_conrady")
+    model.fail("expected \"brown_conrady\" (OpenCV's k1, k2, p1, p2, k3), got \"" + model.as_string() + "\"");
+  Distortion d;
+  d.k = f.required("k").as_double_array<5>();
+  return d;
+}
+
 Camera parse_camera(const JsonField& f) {
   Camera camera;
   camera.name = f.required("name").as_nonempty_string();
   camera.width = f.required("width").as_int();
   camera.height = f.required("height").as_int();
-  const JsonField projection = f.required("projection");
-  projection.expect_array_size(3);
-  for (size_t r = 0; r < 3; ++r) {
-    const auto row = projection.element(r).as_double_array<4>();
-    for (size_t c = 0; c < 4; ++c)
-      camera.projection(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = row[c];
+  if (const auto k = f.optional("intrinsics")) camera.intrinsics = parse_intrinsics(*k);
+  if (const auto d = f.optional("distortion")) {
+    if (!camera.intrinsics) d->fail("expected intrinsics beside a distortion (it acts on normalized coordinates)");
+    camera.distortion = parse_distortion(*d);
+  }
+  if (const auto pose = f.optional("pose")) camera.pose = parse_matrix34(*pose);
+  const std::optional<JsonField> projection = f.optional("projection");
+  if (projection) {
+    camera.projection = parse_matrix34(*projection);
+  } else if (camera.intrinsics && camera.pose) {
+    camera.projection = compose_projection(*camera.intrinsics, *camera.pose);
+  } else {
+    (void)f.required("projection");  // fails, naming it: without intrinsics and a pose it is required
   }
   return camera;
 }
@@ -141,6 +181,49 @@ void check_projection(const Eigen::Matrix<double, 3, 4>& projection, const std::
                          message_number(sv[0] > 0.0 ? sv[2] / sv[0] : 0.0) + ", at least 1e-9 for a camera)");
 }
 
+// A camera's lens: focal lengths > 0 and a principal point near the image; distortion coefficients of a
+// size a lens has; a pose whose left 3x3 is a rotation; with intrinsics and a pose, the projection
+// K [R | t] to 1e-6 relative (formats.md).
+void check_lens(const Camera& c, const std::string& file, const std::string& path) {
+  if (c.intrinsics) {
+    const Intrinsics& k = *c.intrinsics;
+    const std::string at = member_path(path, "intrinsics");
+    if (!(k.fx > 0.0 && k.fx <= kMaxFocalPx) || !(k.fy > 0.0 && k.fy <= kMaxFocalPx))
+      throw InputError(file, at, "expected focal lengths fx, fy > 0 and at most 1e6 pixels, got " +
+                                     message_number(k.fx) + ", " + message_number(k.fy));
+    const double reach = kPixelReach * std::max(c.width, c.height);
+    if (!(std::abs(k.cx - 0.5 * c.width) <= reach) || !(std::abs(k.cy - 0.5 * c.height) <= reach))
+      throw InputError(file, at, "expected a principal point (cx, cy) within " + message_number(kPixelReach) +
+                                     " image sizes of the image, got " + message_number(k.cx) + ", " + message_number(k.cy));
+  }
+  if (c.distortion) {
+    if (!c.intrinsics) throw InputError(file, member_path(path, "distortion"), "expected intrinsics beside a distortion");
+    for (size_t i = 0; i < c.distortion->k.size(); ++i)
+      if (!(std::abs(c.distortion->k[i]) <= kMaxDistortionCoefficient))
+        throw InputError(file, element_path(member_path(member_path(path, "distortion"), "k"), i),
+                         "expected a coefficient of magnitude at most 1000, got " + message_number(c.distortion->k[i]));
+  }
+  if (c.pose) {
+    const std::string at = member_path(path, "pose");
+    const Pose& pose = *c.pose;
+    if (!pose.allFinite() || pose.cwiseAbs().maxCoeff() > kMaxMagnitude)
+      throw InputError(file, at, "expected a finite 3x4 [R | t] with entries of magnitude at most 1e100");
+    const Eigen::Matrix3d r = pose.leftCols<3>();
+    const double off = (r * r.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+    if (!(off <= kRotationTolerance) || !(r.determinant() > 0.0))
+      throw InputError(file, at, "expected [R | t] with R a rotation (R R^T = I to 1e-6, det R = +1), R R^T is off by " +
+                                     message_number(off));
+  }
+  if (c.intrinsics && c.pose) {
+    const Projection expected = compose_projection(*c.intrinsics, *c.pose);
+    const double difference = (c.projection - expected).norm();
+    if (!(difference <= kProjectionAgreement * expected.norm()))
+      throw InputError(file, member_path(path, "projection"),
+                       "expected K [R | t] of the camera's intrinsics and pose (to 1e-6 relative), differs by " +
+                           message_number(difference / expected.norm()) + " relative");
+  }
+}
+
 void check_camera_list(const std::vector<Camera>& cameras, const std::string& file) {
   std::map<std::string, size_t> seen;
   for (size_t i = 0; i < cameras.size(); ++i) {
@@ -159,6 +242,7 @@ void check_camera_list(const std::vector<Camera>& cameras, const std::string& fi
       throw InputError(file, member_path(path, "height"),
                        "expected a height > 0 pixels, at most 65536, got " + std::to_string(c.height));
     check_projection(c.projection, file, member_path(path, "projection"));
+    check_lens(c, file, path);
   }
 }
 
@@ -208,15 +292,27 @@ void check_curve(const Capture& capture, const CurveTrack& curve, const std::str
 
 // ---- Writing ----
 
+nlohmann::ordered_json matrix34_json(const Projection& m) {
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (int r = 0; r < 3; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+  return rows;
+}
+
 nlohmann::ordered_json camera_json(const Camera& c) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   j["name"] = c.name;
   j["width"] = c.width;
   j["height"] = c.height;
-  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-  for (int r = 0; r < 3; ++r)
-    rows.push_back({c.projection(r, 0), c.projection(r, 1), c.projection(r, 2), c.projection(r, 3)});
-  j["projection"] = rows;
+  if (c.intrinsics)
+    j["intrinsics"] = {{"fx", c.intrinsics->fx}, {"fy", c.intrinsics->fy}, {"cx", c.intrinsics->cx}, {"cy", c.intrinsics->cy}};
+  if (c.distortion) {
+    nlohmann::ordered_json d = nlohmann::ordered_json::object();
+    d["model"] = "brown_conrady";
+    d["k"] = c.distortion->k;
+    j["distortion"] = d;
+  }
+  if (c.pose) j["pose"] = matrix34_json(*c.pose);
+  j["projection"] = matrix34_json(c.projection);
   return j;
 }
 
@@ -390,28 +486,54 @@ void validate_cameras(const std::vector<Camera>& cameras, const std::string& fil
   check_camera_list(cameras, file);
 }
 
-std::vector<Camera> parse_cameras(const std::string& json_text, const std::string& path_for_errors) {
+CamerasFile parse_cameras_file(const std::string& json_text, const std::string& path_for_errors) {
   const nlohmann::json doc = json::parse_json(json_text, path_for_errors);
   const JsonField root(doc, path_for_errors, "");
   json::check_header(root, kCamerasFormat, kVersion);
-  std::vector<Camera> cameras = parse_camera_list(root);
-  validate_cameras(cameras, path_for_errors);
-  return cameras;
+  CamerasFile file;
+  file.cameras = parse_camera_list(root);
+  if (const auto unit = root.optional("unit_m")) {
+    file.unit_m = unit->as_double();
+    if (!(file.unit_m > 0.0 && file.unit_m <= 1e6)) unit->fail("expected metres per unit > 0, at most 1e6");
+  }
+  if (const auto space = root.optional("space")) file.space = space->as_nonempty_string();
+  validate_cameras(file.cameras, path_for_errors);
+  return file;
 }
 
-std::vector<Camera> read_cameras(const std::string& path) {
-  return parse_cameras(read_file(path), path);
+CamerasFile read_cameras_file(const std::string& path) {
+  return parse_cameras_file(read_file(path), path);
 }
 
-std::string format_cameras(const std::vector<Camera>& cameras) {
-  validate_cameras(cameras, kWrittenValue);
+std::string format_cameras_file(const CamerasFile& file) {
+  validate_cameras(file.cameras, kWrittenValue);
+  if (file.unit_m != 0.0 && !(file.unit_m > 0.0 && std::isfinite(file.unit_m)))
+    throw InputError(kWrittenValue, "unit_m", "expected metres per unit > 0, got " + message_number(file.unit_m));
   nlohmann::ordered_json doc = json::document_header(kCamerasFormat, kVersion);
-  doc["cameras"] = cameras_json(cameras);
+  if (file.unit_m != 0.0) doc["unit_m"] = file.unit_m;
+  if (!file.space.empty()) doc["space"] = file.space;
+  doc["cameras"] = cameras_json(file.cameras);
   return json::format_json(doc);
 }
 
+void write_cameras_file(const CamerasFile& file, const std::string& path) {
+  write_file_atomically(path, format_for(path, [&] { return format_cameras_file(file); }));
+}
+
+std::vector<Camera> parse_cameras(const std::string& json_text, const std::string& path_for_errors) {
+  return parse_cameras_file(json_text, path_for_errors).cameras;
+}
+
+std::vector<Camera> read_cameras(const std::string& path) {
+  return read_cameras_file(path).cameras;
+}
+
+std::string format_cameras(const std::vector<Camera>& cameras) {
+  return format_cameras_file(CamerasFile{cameras, 0.0, ""});
+}
+
 void write_cameras(const std::vector<Camera>& cameras, const std::string& path) {
-  write_file_atomically(path, format_for(path, [&] { return format_cameras(cameras); }));
+  write_cameras_file(CamerasFile{cameras, 0.0, ""}, path);
 }
 
 }  // namespace oris::importer

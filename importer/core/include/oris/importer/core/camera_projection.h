@@ -16,4 +16,7 @@ Eigen::Vector2d project(const Projection& P, const Eigen::Vector3d& X);
 // The camera centre of P (its null vector: C = -M^-1 p4 for P = [M | p4]), rig units.
 Eigen::Vector3d camera_centre(const Projection& P);
 
+// K [R | t]: the projection of a camera with intrinsics K and pose [R | t].
+Projection compose_projection(const Intrinsics& k, const Pose& pose);
+
 }  // namespace oris::importer

@@ -37,7 +37,19 @@ void validate_capture_frame_against_rig(const CaptureFrame& frame, size_t index,
 void write_capture(const Capture& capture, const std::string& path);
 std::string format_capture(const Capture& capture);
 
-// `oris.cameras`: at least one camera, names unique.
+// `oris.cameras`: at least one camera, names unique; optionally what one unit is in metres and the
+// space the cameras are in ("helmet" for a calibrated helmet, formats.md).
+struct CamerasFile {
+  std::vector<Camera> cameras;
+  double unit_m = 0.0;  // 0: not given (a capture's cameras are in rig units)
+  std::string space;    // empty: not given
+};
+CamerasFile read_cameras_file(const std::string& path);
+CamerasFile parse_cameras_file(const std::string& json_text, const std::string& path_for_errors);
+void write_cameras_file(const CamerasFile& file, const std::string& path);
+std::string format_cameras_file(const CamerasFile& file);
+
+// The cameras alone (unit_m and space not read, not written).
 std::vector<Camera> read_cameras(const std::string& path);
 std::vector<Camera> parse_cameras(const std::string& json_text, const std::string& path_for_errors);
 void validate_cameras(const std::vector<Camera>& cameras, const std::string& path_for_errors);

@@ -26,10 +26,7 @@ struct PinholeCamera {
   double near_depth = 0.1, far_depth = 1000.0;  // clip range along the optical axis, rig units, 0 < near < far
 };
 
-struct Intrinsics {
-  double fx = 0, fy = 0;  // focal lengths, pixels
-  double cx = 0, cy = 0;  // principal point, pixels (image centre: width / 2, height / 2)
-};
+using importer::Intrinsics;  // fx, fy, cx, cy in pixels (core/lens.h)
 
 // Intrinsics with square pixels, the principal point at the image centre and a vertical field of view.
 Intrinsics intrinsics_from_fov(int width, int height, double fov_y_degrees);
