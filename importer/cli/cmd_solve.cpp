@@ -302,7 +302,6 @@ void encode_correctives(gltf::Clip& clip, CorrectiveSpillFile& spill, const Clip
   report.set_corrective_options(corrective_options_json(codec));
 }
 
-
 // The solver names a bad option by its SolveOptions field (kSolveOptionsSource); `oris solve` names the
 // flag that set it. Other errors pass through as they are.
 [[noreturn]] void rethrow_naming_flags(const InputError& e) {

@@ -19,10 +19,18 @@ Eigen::Vector2d distort_with_jacobian(const Distortion& d, const Eigen::Vector2d
   const double dradial_dr2 = k1 + r2 * (2.0 * k2 + 3.0 * r2 * k3);
   jacobian(0, 0) = radial + 2.0 * x * x * dradial_dr2 + 2.0 * p1 * y + 6.0 * p2 * x;
   jacobian(0, 1) = 2.0 * x * y * dradial_dr2 + 2.0 * p1 * x + 2.0 * p2 * y;
-  jacobian(1, 0) = 2.0 * x * y * dradial_dr2 + 2.0 * p1 * x + 2.0 * p2 * y;
+  jacobian(1, 0) = jacobian(0, 1);
   jacobian(1, 1) = radial + 2.0 * y * y * dradial_dr2 + 6.0 * p1 * y + 2.0 * p2 * x;
   return {x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x),
           y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y};
+}
+
+// Pixels to normalized coordinates of the ideal pinhole, and back.
+Eigen::Vector2d to_normalized(const Intrinsics& k, const Eigen::Vector2d& px) {
+  return {(px.x() - k.cx) / k.fx, (px.y() - k.cy) / k.fy};
+}
+Eigen::Vector2d to_pixel(const Intrinsics& k, const Eigen::Vector2d& n) {
+  return {k.cx + k.fx * n.x(), k.cy + k.fy * n.y()};
 }
 
 }  // namespace
@@ -43,30 +51,24 @@ std::optional<Eigen::Vector2d> undistort_normalized(const Distortion& d, const E
   if (d.is_zero()) return distorted;
   Eigen::Vector2d p = distorted;
   Eigen::Matrix2d jacobian;
-  for (int step = 0; step < kMaxNewtonSteps; ++step) {
+  for (int step = 0;; ++step) {
     const Eigen::Vector2d residual = distort_with_jacobian(d, p, jacobian) - distorted;
     if (!(jacobian.determinant() > 0.0) || !residual.allFinite()) return std::nullopt;
     if (residual.norm() <= kNewtonTolerance) return p;
+    if (step == kMaxNewtonSteps) return std::nullopt;
     p -= jacobian.inverse() * residual;
   }
-  const Eigen::Vector2d residual = distort_with_jacobian(d, p, jacobian) - distorted;
-  if (residual.norm() <= kNewtonTolerance && jacobian.determinant() > 0.0) return p;
-  return std::nullopt;
 }
 
 Eigen::Vector2d distort_pixel(const Lens& lens, const Eigen::Vector2d& ideal_px) {
-  const Intrinsics& k = lens.intrinsics;
-  const Eigen::Vector2d n((ideal_px.x() - k.cx) / k.fx, (ideal_px.y() - k.cy) / k.fy);
-  const Eigen::Vector2d d = distort_normalized(lens.distortion, n);
-  return {k.cx + k.fx * d.x(), k.cy + k.fy * d.y()};
+  return to_pixel(lens.intrinsics, distort_normalized(lens.distortion, to_normalized(lens.intrinsics, ideal_px)));
 }
 
 std::optional<Eigen::Vector2d> undistort_pixel(const Lens& lens, const Eigen::Vector2d& distorted_px) {
-  const Intrinsics& k = lens.intrinsics;
-  const Eigen::Vector2d n((distorted_px.x() - k.cx) / k.fx, (distorted_px.y() - k.cy) / k.fy);
-  const std::optional<Eigen::Vector2d> ideal = undistort_normalized(lens.distortion, n);
+  const std::optional<Eigen::Vector2d> ideal =
+      undistort_normalized(lens.distortion, to_normalized(lens.intrinsics, distorted_px));
   if (!ideal) return std::nullopt;
-  return Eigen::Vector2d(k.cx + k.fx * ideal->x(), k.cy + k.fy * ideal->y());
+  return to_pixel(lens.intrinsics, *ideal);
 }
 
 }  // namespace oris::importer

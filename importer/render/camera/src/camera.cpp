@@ -52,12 +52,10 @@ Eigen::Matrix3d look_at_rotation(const Eigen::Vector3d& eye, const Eigen::Vector
 }
 
 Projection make_projection(const Intrinsics& k, const Eigen::Matrix3d& world_to_camera, const Eigen::Vector3d& centre) {
-  Eigen::Matrix3d km;
-  km << k.fx, 0.0, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0;
-  Eigen::Matrix<double, 3, 4> rt;
-  rt.leftCols<3>() = world_to_camera;
-  rt.col(3) = -world_to_camera * centre;
-  return km * rt;
+  importer::Pose pose;
+  pose.leftCols<3>() = world_to_camera;
+  pose.col(3) = -world_to_camera * centre;
+  return importer::compose_projection(k, pose);
 }
 
 PinholeCamera make_look_at_camera(const Intrinsics& k, int width, int height, const Eigen::Vector3d& eye,
