@@ -35,7 +35,7 @@ find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 # OpenCV (importer side only: calibration, images, and the tests that hold the lens to OpenCV's model).
-find_package(OpenCV 4.5 REQUIRED COMPONENTS core calib3d imgproc)
+find_package(OpenCV 4.5 REQUIRED COMPONENTS core calib3d imgproc imgcodecs videoio)
 
 add_subdirectory(runtime)
 add_subdirectory(importer)

@@ -18,6 +18,10 @@ oris_importer_subsystem(core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 # formats: every file format's types, reader, validator and writer (capture, point cache, weights CSV,
 # overrides, rig description, glTF and OBJ rigs).
 oris_importer_subsystem(formats PUBLIC oris_importer_core oris_gltf oris_runtime)
+# footage: reading (and writing) what the helmet cameras filmed: PNG/JPEG frame sequences and videos.
+oris_importer_subsystem(footage PUBLIC oris_importer_core opencv_core PRIVATE opencv_imgcodecs opencv_imgproc opencv_videoio)
+# calibrate: the lens and helmet calibration from chessboard images (OpenCV's calib3d).
+oris_importer_subsystem(calibrate PUBLIC oris_importer_formats opencv_core PRIVATE opencv_calib3d opencv_imgproc)
 # rig: the procedural face, ICT-FaceKit annotation, the creature sculpt.
 oris_importer_subsystem(rig PUBLIC oris_importer_formats)
 # solve: the per-frame solver of the paper (docs/solve.md) and the vertex error it is measured by.
@@ -30,7 +34,8 @@ oris_importer_subsystem(retarget PUBLIC oris_importer_solve oris_importer_rig or
 
 # oris_importer: every subsystem, for the command line, the tests and the benchmarks.
 add_library(oris_importer INTERFACE)
-target_link_libraries(oris_importer INTERFACE oris_importer_core oris_importer_formats oris_importer_rig
+target_link_libraries(oris_importer INTERFACE oris_importer_core oris_importer_formats oris_importer_footage
+                      oris_importer_calibrate oris_importer_rig
                       oris_importer_solve oris_importer_codec oris_importer_retarget)
 
 # The renderer (render/): three parts, each a folder with its headers (oris/render/*.h) and sources.
@@ -59,7 +64,7 @@ target_link_libraries(oris_render PUBLIC oris_render_gl oris_runtime PRIVATE ${O
 file(GLOB ORIS_SYNTH_SOURCES CONFIGURE_DEPENDS synth/src/*.cpp)
 add_library(oris_synth STATIC ${ORIS_SYNTH_SOURCES})
 target_include_directories(oris_synth PUBLIC synth/include)
-target_link_libraries(oris_synth PUBLIC oris_importer_rig oris_render)
+target_link_libraries(oris_synth PUBLIC oris_importer_rig oris_importer_footage oris_render PRIVATE opencv_imgproc)
 
 # oris: the command line (spec/cli.md).
 add_library(oris_cli_args STATIC cli/arg_parser.cpp)
@@ -73,6 +78,6 @@ file(GLOB ORIS_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 list(REMOVE_ITEM ORIS_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/arg_parser.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/cli/command_files.cpp)
 add_executable(oris ${ORIS_CLI_SOURCES})
-target_link_libraries(oris PRIVATE oris_cli_args oris_cli_files oris_importer oris_render oris_synth oris_gltf
+target_link_libraries(oris PRIVATE opencv_calib3d opencv_imgproc oris_cli_args oris_cli_files oris_importer oris_render oris_synth oris_gltf
                       oris_runtime_gltf nlohmann_json::nlohmann_json)
 target_compile_definitions(oris PRIVATE ORIS_VERSION="${PROJECT_VERSION}")

@@ -20,7 +20,7 @@ target_include_directories(oris_unit_tests PRIVATE support)
 # oris_runtime_internal: the corrective stream's writer (runtime/src/corrective_stream_writer.h).
 target_link_libraries(oris_unit_tests PRIVATE oris_cli_args oris_synth oris_importer oris_render oris_gltf oris_runtime_gltf
                       oris_runtime_internal nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main GTest::gmock
-                      opencv_core opencv_calib3d)
+                      opencv_core opencv_calib3d opencv_imgcodecs opencv_imgproc opencv_videoio)
 target_compile_definitions(oris_unit_tests PRIVATE ORIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_property(TARGET oris_unit_tests PROPERTY CROSSCOMPILING_EMULATOR ${ORIS_TEST_LAUNCHER})
 gtest_discover_tests(oris_unit_tests DISCOVERY_TIMEOUT 60)

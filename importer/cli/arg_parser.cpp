@@ -41,6 +41,18 @@ void ArgParser::option(const std::string& name, const std::string& metavar, cons
   specs_.push_back(s);
 }
 
+void ArgParser::repeated_option(const std::string& name, const std::string& metavar, const std::string& help,
+                                int min_count) {
+  Spec s;
+  s.name = name;
+  s.metavar = metavar;
+  s.help = help;
+  s.is_list = true;
+  s.required = min_count > 0;
+  s.min_count = min_count;
+  specs_.push_back(s);
+}
+
 void ArgParser::flag(const std::string& name, const std::string& help) {
   Spec s;
   s.name = name;
@@ -81,6 +93,7 @@ bool ArgParser::parse(int argc, char** argv) {
           if (i + 1 >= argc) throw UsageError(command_ + ": --" + name + " needs a value " + spec->metavar);
           value = argv[++i];
         }
+        if (spec->is_list) lists_[name].push_back(value);
         values_[name] = value;
       }
       continue;
@@ -103,6 +116,9 @@ bool ArgParser::parse(int argc, char** argv) {
   if (next < positionals.size()) throw UsageError(command_ + ": unexpected argument '" + positionals[next] + "'");
   for (const Spec& s : specs_) {
     if (s.is_positional || s.is_flag) continue;
+    if (s.is_list && static_cast<int>(lists_[s.name].size()) < s.min_count)
+      throw UsageError(command_ + ": expected --" + s.name + " " + s.metavar + " at least " + std::to_string(s.min_count) +
+                       " times");
     if (!values_.count(s.name)) {
       if (s.required) throw UsageError(command_ + ": missing required option --" + s.name + " " + s.metavar);
       if (!s.default_value.empty()) values_[s.name] = s.default_value;
@@ -152,7 +168,7 @@ std::string ArgParser::help() const {
   }
   for (const Spec& s : specs_) {
     if (s.is_positional) continue;
-    std::string text = "--" + s.name + (s.is_flag ? "" : " " + s.metavar);
+    std::string text = "--" + s.name + (s.is_flag ? "" : " " + s.metavar) + (s.is_list ? " ..." : "");
     out << (s.required ? " " + text : " [" + text + "]");
   }
   out << "\n\n" << summary_ << "\n\n";

@@ -27,6 +27,8 @@ class ArgParser {
   // `--name VALUE`. Required options have no default.
   void option(const std::string& name, const std::string& metavar, const std::string& help,
               bool required = false, const std::string& default_value = "");
+  // `--name VALUE` that may be given again and again (at least `min_count` times): list(name).
+  void repeated_option(const std::string& name, const std::string& metavar, const std::string& help, int min_count = 0);
   // `--name` with no value.
   void flag(const std::string& name, const std::string& help);
 
@@ -38,7 +40,7 @@ class ArgParser {
   std::string get(const std::string& name) const;
   double get_double(const std::string& name) const;  // finite, else UsageError
   long get_int(const std::string& name) const;       // integer, else UsageError
-  const std::vector<std::string>& list(const std::string& name) const;
+  const std::vector<std::string>& list(const std::string& name) const;  // a positional list or repeated option
 
   std::string help() const;
 

@@ -100,7 +100,27 @@ struct DemoPaths {
   const std::string both = (out / "performance-creature.glb").string();
   const std::string creature_baked = (out / "creature-baked.pc2").string();
   const std::string overrides = (out / "overrides.json").string();
+  const std::string helmet_shot = (out / "helmet").string();
+  const std::string helmet = (out / "helmet.cameras.json").string();
+  const std::string calibration_report = (out / "calibration-report.json").string();
+  const std::string calibration_error = (out / "calibration-vs-truth.json").string();
 };
+
+// The helmet's calibration sequence through the default HMC lenses, calibrated, against its truth.
+int calibrate_demo_helmet(const DemoPaths& p) {
+  if (int rc = run_step("film the helmet's calibration sequence: a chessboard at 30 poses through wide HMC lenses",
+                        run_synth, {"synth", "calibration", "--rig", p.rig, "--out", p.helmet_shot, "--calibration-poses", "30"}))
+    return rc;
+  const std::string board = p.helmet_shot + "/calibration/board.board.json";
+  if (int rc = run_step("calibrate the helmet: lenses, then the cameras' relative pose (OpenCV)", run_calibrate,
+                        {"calibrate", "--board", board, "--camera", "hmc_left=" + p.helmet_shot + "/calibration/hmc_left/calib.%04d.png",
+                         "--camera", "hmc_right=" + p.helmet_shot + "/calibration/hmc_right/calib.%04d.png", "--out", p.helmet,
+                         "--report", p.calibration_report}))
+    return rc;
+  return run_step("the calibration against the true lenses (goals: focal 0.2%, rotation 0.05 deg, baseline 0.2 mm)",
+                  run_eval_calibration, {"calibration", "--helmet", p.helmet, "--truth", p.helmet_shot + "/truth.cameras.json",
+                                         "--out", p.calibration_error});
+}
 
 // The procedural face rig, annotated, and its annotation rendered.
 int build_demo_rig(const DemoPaths& p) {
@@ -235,6 +255,10 @@ void print_demo_contents(const DemoPaths& p, int viewer) {
   std::printf("  %-34s every creature frame, baked by the runtime\n", "creature-baked.pc2");
   std::printf("  %-34s actor and creature at frames 36 and 66, front and mouth\n", "{actor,creature}-{36,66}-*.png");
   std::printf("  %-34s animator overrides, and frame 66 rendered with them\n", "overrides.json, actor-66-overrides.png");
+  std::printf("  %-34s the helmet's calibration sequence (chessboard, both cameras) and true lenses\n",
+              "helmet/calibration, truth.cameras.json");
+  std::printf("  %-34s the calibrated helmet, its report, and its error against the truth\n",
+              "helmet.cameras.json, calibration-*.json");
   if (viewer == 0)
     std::printf("  %-34s the viewer's picture of frame 66 (panels included, viewer-script.txt); open it with\n"
                 "  %-34s oris-viewer %s --overrides %s\n",
@@ -258,6 +282,7 @@ int run_demo(int argc, char** argv) {
   if (int rc = bake_demo_clip(paths)) return rc;
   if (int rc = retarget_demo_creature(paths)) return rc;
   if (int rc = render_demo_frames(paths)) return rc;
+  if (int rc = calibrate_demo_helmet(paths)) return rc;
   const int viewer = demo_viewer(paths);
   if (viewer > 0) return viewer;
 

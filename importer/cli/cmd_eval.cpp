@@ -2,6 +2,7 @@
 // vertex error per region (face, mouth, eyes, ...) in mm: mean, p99, max, worst vertex and frame,
 // overall and per frame.
 #include <cstdio>
+#include <string>
 #include <nlohmann/json.hpp>
 
 #include "arg_parser.h"
@@ -27,6 +28,7 @@ nlohmann::ordered_json stats_json(const ErrorStats& s) {
 }  // namespace
 
 int run_eval(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "calibration") return run_eval_calibration(argc - 1, argv + 1);
   ArgParser args("oris eval", "Vertex error of a solved performance against ground truth, per region, in mm.");
   args.option("rig", "R.rig.json", "the rig description (its regions)", true);
   args.option("truth", "T.pc2", "the true meshes", true);

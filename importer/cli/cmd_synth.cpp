@@ -4,6 +4,7 @@
 //
 // `oris synth script --out W.csv [--frames N] [--first-frame F]` writes the scripted demo performance
 // (synth_script.h) as a weights CSV.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +24,13 @@
 #include "oris/importer/formats/rig_description_io.h"
 #include "oris/importer/formats/weight_columns.h"
 #include "oris/importer/formats/weights_csv_io.h"
+#include "oris/importer/core/atomic_file.h"
+#include "oris/importer/core/camera_projection.h"
+#include "oris/importer/core/parallel_for.h"
+#include "oris/importer/footage/footage_image.h"
+#include "oris/importer/formats/calibration_board_io.h"
+#include "oris/synth/calibration_sequence.h"
+#include "oris/synth/helmet_cameras.h"
 #include "oris/synth/synth_script.h"
 #include "oris/synth/synthesize.h"
 
@@ -33,6 +41,58 @@ namespace oris::cli {
 namespace fs = std::filesystem;
 
 namespace {
+
+struct CalibrationSequenceFiles {
+  int poses = 0;
+  std::string folder;  // DIR/calibration
+};
+
+// Renders and writes DIR/calibration (board file, one PNG per pose and camera) for `helmet` (cameras with
+// lenses, unit_m set): the images in parallel, written in order, through `files` (committed by the caller).
+CalibrationSequenceFiles write_calibration_sequence(CommandFiles& files, const CamerasFile& helmet, const fs::path& out, int poses,
+                                                    std::uint64_t seed, int threads, bool quiet) {
+  const fs::path folder = out / "calibration";
+  const CalibrationBoard board;  // 9 x 6 inner corners, 10 mm squares
+  const double unit_per_m = 1.0 / helmet.unit_m;
+  files.output_folder("--out", folder.string());
+  files.output("--out", (folder / "board.board.json").string());
+  const int ncam = static_cast<int>(helmet.cameras.size());
+  auto image_path = [&](int pose, int camera) {
+    char name[32];
+    std::snprintf(name, sizeof name, "calib.%04d.png", pose + 1);
+    return (folder / helmet.cameras[size_t(camera)].name / name).string();
+  };
+  for (int c = 0; c < ncam; ++c) {
+    files.output_folder("--out", (folder / helmet.cameras[size_t(c)].name).string());
+    for (int p = 0; p < poses; ++p) files.output("--out", image_path(p, c));
+  }
+  files.check();
+  write_calibration_board(board, (folder / "board.board.json").string());
+  const std::vector<synth::BoardPose> board_poses = synth::calibration_board_poses(helmet.cameras, board, unit_per_m, poses, seed);
+  std::vector<synth::SensorRays> rays;
+  Eigen::Vector3d light = Eigen::Vector3d::Zero();
+  for (const Camera& c : helmet.cameras) {
+    rays.emplace_back(c);
+    light += camera_centre(c.projection) / ncam;
+  }
+  const synth::SensorModel sensor;
+  Progress progress("synth calibration", static_cast<long>(poses) * ncam, quiet);
+  constexpr int kBatch = 16;  // images encoded in parallel, then written in order
+  const int total = poses * ncam;
+  for (int first = 0; first < total; first += kBatch) {
+    const int n = std::min(kBatch, total - first);
+    std::vector<std::string> png(static_cast<size_t>(n));
+    parallel_for(n, threads, [&](int k) {
+      const int job = first + k, pose = job / ncam, camera = job % ncam;
+      synth::SynthRandom random = synth::SynthRandom::for_stream(seed, pose, camera, synth::RandomStream::sensor_noise);
+      png[size_t(k)] = encode_footage_png(
+          synth::render_board_image(rays[size_t(camera)], board, unit_per_m, board_poses[size_t(pose)], light, sensor, random));
+    });
+    for (int k = 0; k < n; ++k) write_file_atomically(image_path((first + k) / ncam, (first + k) % ncam), png[size_t(k)]);
+    progress.advance(n);
+  }
+  return {poses, folder.string()};
+}
 
 int run_synth_script(int argc, char** argv) {
   ArgParser args("oris synth script",
@@ -54,10 +114,90 @@ int run_synth_script(int argc, char** argv) {
   return 0;
 }
 
+// The cameras of `oris synth calibration`: --cameras (with its lenses, else the default lens) or the
+// default helmet of --rig, through --lens (default, none, or the lenses of FILE's cameras by name).
+CamerasFile calibration_cameras(const ArgParser& args, CommandFiles& files) {
+  CamerasFile helmet;
+  if (args.has("cameras")) {
+    helmet = read_cameras_file(args.get("cameras"));
+    if (helmet.unit_m == 0.0)
+      throw InputError(args.get("cameras"), "unit_m", "expected the metres per unit of the cameras' space, to size the board");
+  } else {
+    const LoadedRig loaded = load_rig(args.get("rig"));
+    files.input("the rig's mesh", loaded.mesh_path);
+    helmet.cameras = synth::default_helmet_cameras(loaded.rig, loaded.description);
+    helmet.unit_m = loaded.description.unit_m;
+    helmet.space = "rig";
+  }
+  const std::string lens = args.get("lens");
+  std::optional<CamerasFile> lens_file;
+  if (lens != "default" && lens != "none") lens_file = read_cameras_file(lens);
+  for (size_t i = 0; i < helmet.cameras.size(); ++i) {
+    Camera& c = helmet.cameras[i];
+    if (lens_file) {
+      const auto it = std::find_if(lens_file->cameras.begin(), lens_file->cameras.end(), [&](const Camera& l) { return l.name == c.name; });
+      if (it == lens_file->cameras.end() || !it->intrinsics)
+        throw InputError(lens, "cameras", "expected a camera \"" + c.name + "\" with intrinsics (its lens)");
+      c = synth::with_lens(c, it->lens());
+    } else if (lens == "none") {
+      Lens pinhole = c.intrinsics ? c.lens() : synth::default_hmc_lens(int(i), c.width, c.height);
+      pinhole.distortion = Distortion{};
+      c = synth::with_lens(c, pinhole);
+    } else if (!c.intrinsics || !c.distortion) {
+      c = synth::with_lens(c, synth::default_hmc_lens(int(i), c.width, c.height));
+    }
+  }
+  return helmet;
+}
+
+// `oris synth calibration`: the calibration sequence of a helmet (synth/calibration_sequence.h).
+int run_synth_calibration(int argc, char** argv) {
+  ArgParser args("oris synth calibration",
+                 "Renders the calibration sequence of a synthetic helmet: a chessboard at many poses filmed by every "
+                 "camera through its lens, into DIR/calibration/<camera>/calib.%04d.png with DIR/calibration/board.board.json, "
+                 "and the true lenses in DIR/truth.cameras.json.");
+  args.option("rig", "R.rig.json", "the default helmet of this rig (when --cameras is not given)");
+  args.option("cameras", "FILE.cameras.json", "the helmet: cameras with a pose (or projection) and unit_m");
+  args.option("lens", "default|none|FILE", "the lenses: oris's default HMC lens where a camera has none, none "
+              "(pinhole), or the lenses of FILE's cameras by name", false, "default");
+  args.option("out", "DIR", "the folder to write", true);
+  args.option("calibration-poses", "N", "board poses (images per camera)", false, "60");
+  args.option("seed", "N", "random seed: the same seed gives byte-identical files", false, "1");
+  args.option("threads", "N", "images rendered in parallel (the result does not depend on it)", false,
+              std::to_string(std::max(1u, std::min(8u, std::thread::hardware_concurrency()))));
+  args.flag("quiet", "no progress and no summary");
+  if (!args.parse(argc, argv)) return 0;
+  if (args.has("rig") == args.has("cameras")) throw UsageError("oris synth calibration: give --rig or --cameras (one of them)");
+  const long poses = args.get_int("calibration-poses"), threads = args.get_int("threads");
+  if (poses < 1 || poses > 10000) throw UsageError("oris synth calibration: --calibration-poses must be in 1..10000");
+  if (threads < 1 || threads > 256) throw UsageError("oris synth calibration: --threads must be in 1..256");
+  const bool quiet = args.has("quiet");
+  const auto start = std::chrono::steady_clock::now();
+  CommandFiles files("oris synth calibration");
+  for (const char* flag : {"rig", "cameras"})
+    if (args.has(flag)) files.input(std::string("--") + flag, args.get(flag));
+  if (args.get("lens") != "default" && args.get("lens") != "none") files.input("--lens", args.get("lens"));
+  const fs::path out = args.get("out");
+  files.output_folder("--out", out.string());
+  files.output("--out", (out / "truth.cameras.json").string());
+  files.check();
+  const CamerasFile helmet = calibration_cameras(args, files);
+  const CalibrationSequenceFiles written = write_calibration_sequence(
+      files, helmet, out, static_cast<int>(poses), static_cast<std::uint64_t>(args.get_int("seed")), static_cast<int>(threads), quiet);
+  CamerasFile truth = helmet;
+  write_cameras_file(truth, (out / "truth.cameras.json").string());
+  files.commit();
+  if (!quiet)
+    std::printf("%s: %d board poses x %zu cameras in %s, %.2f s\n", out.string().c_str(), written.poses, helmet.cameras.size(),
+                written.folder.c_str(), std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return 0;
+}
+
 }  // namespace
 
 int run_synth(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "script") == 0) return run_synth_script(argc - 1, argv + 1);
+  if (argc >= 2 && std::strcmp(argv[1], "calibration") == 0) return run_synth_calibration(argc - 1, argv + 1);
   ArgParser args("oris synth",
                  "Renders a ground-truth performance through helmet cameras: markers, bundles and traced lip and lid "
                  "curves in DIR/capture.json, the truth in DIR/truth.pc2 and DIR/truth_weights.csv. "

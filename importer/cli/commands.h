@@ -12,9 +12,11 @@ int run_rig_procedural(int argc, char** argv);
 int run_rig_preview(int argc, char** argv);
 int run_rig_creature(int argc, char** argv);
 int run_synth(int argc, char** argv);
+int run_calibrate(int argc, char** argv);
 int run_solve(int argc, char** argv);
 int run_merge(int argc, char** argv);
 int run_eval(int argc, char** argv);
+int run_eval_calibration(int argc, char** argv);  // `oris eval calibration`
 int run_retarget(int argc, char** argv);
 int run_bake(int argc, char** argv);
 int run_render(int argc, char** argv);

@@ -1,17 +1,20 @@
 // The fuzz body of the importer's file readers (rig description, capture, PC2 point cache, animator
-// overrides), shared by their libFuzzer targets (importer_readers_fuzz.cpp, one executable per reader)
+// overrides, footage images), shared by their libFuzzer targets (importer_readers_fuzz.cpp, one executable per reader)
 // and the unit test that replays seeds, the committed corpus and deterministic mutations
 // (tests/unit/importer_readers_fuzz_test.cpp).
 //
 // Properties, for any bytes: the reader returns or throws oris::importer::InputError whose message names the file
 // ("fuzz.input"); nothing else escapes. A file that parses is written back with the matching writer and
-// must parse again to the same counts (what the writer emits, the reader takes).
+// must parse again to the same counts (what the writer emits, the reader takes). A footage image that
+// decodes is encoded as PNG and must decode to the same pixels.
 #pragma once
 
 #include <cstdint>
+#include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <vector>
 
+#include "oris/importer/footage/footage_image.h"
 #include "oris/importer/formats/capture_io.h"
 #include "oris/importer/core/input_error.h"
 #include "oris/importer/formats/overrides_io.h"
@@ -22,7 +25,7 @@ namespace oris::fuzz {
 
 using namespace oris::importer;  // the readers under test
 
-enum class ImporterReader { kRigDescription, kCapture, kPointCache, kOverrides };
+enum class ImporterReader { kRigDescription, kCapture, kPointCache, kOverrides, kFootageImage };
 
 inline const char* importer_reader_name(ImporterReader r) {
   switch (r) {
@@ -30,6 +33,7 @@ inline const char* importer_reader_name(ImporterReader r) {
     case ImporterReader::kCapture: return "capture";
     case ImporterReader::kPointCache: return "point_cache";
     case ImporterReader::kOverrides: return "overrides";
+    case ImporterReader::kFootageImage: return "footage_image";
   }
   return "?";
 }
@@ -67,6 +71,13 @@ inline std::string parse_and_round_trip(ImporterReader reader, const std::string
       const Overrides b = parse_overrides(format_overrides(a), "round trip");
       if (a.layers.size() != b.layers.size() || a.corrective_amount != b.corrective_amount)
         return "the overrides changed in a round trip";
+      return "";
+    }
+    case ImporterReader::kFootageImage: {
+      const cv::Mat a = decode_footage_image(bytes, kFuzzPath);
+      const cv::Mat b = decode_footage_image(encode_footage_png(a, 1), "round trip");
+      if (a.size() != b.size() || a.type() != b.type() || cv::norm(a, b, cv::NORM_INF) != 0.0)
+        return "the footage image changed in a PNG round trip";
       return "";
     }
   }
@@ -123,6 +134,14 @@ inline std::vector<std::string> importer_reader_seeds(ImporterReader reader) {
       cache.start_frame = 1001;
       cache.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0.1f, 0, 0, 1, 0.1f, 0, 0, 1, 0.1f};
       return {encode_point_cache(cache)};
+    }
+    case ImporterReader::kFootageImage: {
+      cv::Mat grey(6, 9, CV_8UC1), colour(5, 4, CV_16UC3);
+      for (int i = 0; i < int(grey.total()); ++i) grey.data[i] = static_cast<unsigned char>(i * 29);
+      for (int i = 0; i < int(colour.total() * 3); ++i) reinterpret_cast<unsigned short*>(colour.data)[i] = static_cast<unsigned short>(i * 2011);
+      std::vector<unsigned char> jpeg;
+      cv::imencode(".jpg", grey, jpeg);
+      return {encode_footage_png(grey), encode_footage_png(colour), std::string(jpeg.begin(), jpeg.end())};
     }
     case ImporterReader::kOverrides:
       return {

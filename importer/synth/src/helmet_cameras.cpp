@@ -1,8 +1,11 @@
 #include "oris/synth/helmet_cameras.h"
 
+#include <array>
 #include <cmath>
+#include <iterator>
 #include <utility>
 
+#include "oris/importer/core/camera_projection.h"
 #include "oris/render/camera.h"
 
 using namespace oris::importer;
@@ -56,6 +59,36 @@ std::vector<Camera> default_helmet_cameras(const BlendshapeRig& rig, const RigDe
     cameras.push_back(c);
   }
   return cameras;
+}
+
+Lens default_hmc_lens(int index, int width, int height) {
+  struct Preset {
+    double fx, fy, dcx, dcy;  // focal at 1920 wide; principal point offset from the centre, pixels at 1920
+    std::array<double, 5> k;
+  };
+  static constexpr Preset kPresets[] = {
+      {851.6, 850.9, 2.3, -1.9, {-0.203, 0.048, 3.1e-4, -1.9e-4, -0.0041}},
+      {849.2, 848.7, -2.6, 2.6, {-0.197, 0.052, -2.2e-4, 2.6e-4, -0.0037}},
+      {850.4, 850.1, 1.1, 1.4, {-0.208, 0.055, 1.2e-4, 1.5e-4, -0.0048}},
+  };
+  const Preset& p = kPresets[static_cast<size_t>(index) % std::size(kPresets)];
+  const double scale = width / 1920.0;
+  Lens lens;
+  lens.intrinsics.fx = p.fx * scale;
+  lens.intrinsics.fy = p.fy * scale;
+  lens.intrinsics.cx = 0.5 * width + p.dcx * scale;
+  lens.intrinsics.cy = 0.5 * height + p.dcy * scale;
+  lens.distortion.k = p.k;
+  return lens;
+}
+
+Camera with_lens(Camera camera, const Lens& lens) {
+  const Pose pose = camera.pose ? *camera.pose : decompose_projection(camera.projection);
+  camera.intrinsics = lens.intrinsics;
+  camera.distortion = lens.distortion;
+  camera.pose = pose;
+  camera.projection = compose_projection(lens.intrinsics, pose);
+  return camera;
 }
 
 }  // namespace oris::synth

@@ -30,4 +30,14 @@ Eigen::Vector3d mouth_center(const importer::BlendshapeRig& rig, const importer:
 // mouth and the eyes (40% of the way up).
 std::vector<importer::Camera> default_helmet_cameras(const importer::BlendshapeRig& rig, const importer::RigDescription& desc);
 
+// The lens `--lens default` gives camera `index` of a width x height helmet camera (footage, the
+// calibration sequence): focal length near 850 px at 1920 wide (scaled with the width), the principal
+// point a few pixels off centre, Brown-Conrady barrel distortion with k1 near -0.2 (a wide HMC lens: the
+// sensor's corners see about 60 degrees off axis), small tangential terms; each camera a little different.
+importer::Lens default_hmc_lens(int index, int width, int height);
+
+// `camera` seen through `lens`: its pose kept (decompose_projection when it has none), intrinsics and
+// distortion set, projection K [R | t] (the ideal pinhole of the lens; captures stay undistorted).
+importer::Camera with_lens(importer::Camera camera, const importer::Lens& lens);
+
 }  // namespace oris::synth

@@ -11,7 +11,13 @@
 namespace oris::synth {
 
 // What a generator is used for: separate streams never share numbers.
-enum class RandomStream : std::uint64_t { marker_noise = 1, marker_dropout = 2, curve_noise = 3 };
+enum class RandomStream : std::uint64_t {
+  marker_noise = 1,
+  marker_dropout = 2,
+  curve_noise = 3,
+  board_pose = 4,    // the calibration sequence's board poses (frame: the pose)
+  sensor_noise = 5,  // read and shot noise of a rendered image (frame, camera)
+};
 
 class SynthRandom {
  public:

@@ -16,6 +16,10 @@ Eigen::Vector2d project(const Projection& P, const Eigen::Vector3d& X);
 // The camera centre of P (its null vector: C = -M^-1 p4 for P = [M | p4]), rig units.
 Eigen::Vector3d camera_centre(const Projection& P);
 
+// The pose [R | t] and the upper-triangular K (positive diagonal, K(2, 2) = 1) with P = s K [R | t],
+// s > 0, det R = +1: the RQ decomposition of P's left 3x3. `intrinsics_matrix` receives K when given.
+Pose decompose_projection(const Projection& P, Eigen::Matrix3d* intrinsics_matrix = nullptr);
+
 // K [R | t]: the projection of a camera with intrinsics K and pose [R | t].
 Projection compose_projection(const Intrinsics& k, const Pose& pose);
 

@@ -1,0 +1,18 @@
+// The calibration board file `NAME.board.json` (spec/formats.md): {"format": "oris.board", "version": 1,
+// "type": "chessboard", "inner_corners": [9, 6], "square_m": 0.01}. Errors: InputError naming the file
+// and the field (a type other than chessboard, counts outside 2..64 or both even or both odd, a square
+// outside (0, 1] m).
+#pragma once
+
+#include <string>
+
+#include "oris/importer/formats/calibration_board.h"
+
+namespace oris::importer {
+
+CalibrationBoard read_calibration_board(const std::string& path);
+CalibrationBoard parse_calibration_board(const std::string& json_text, const std::string& path_for_errors);
+std::string format_calibration_board(const CalibrationBoard& board);
+void write_calibration_board(const CalibrationBoard& board, const std::string& path);
+
+}  // namespace oris::importer

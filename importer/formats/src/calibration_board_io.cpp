@@ -1,0 +1,71 @@
+#include "oris/importer/formats/calibration_board_io.h"
+
+#include <cmath>
+
+#include "oris/importer/core/atomic_file.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/core/json_fields.h"
+
+namespace oris::importer {
+
+namespace {
+
+constexpr const char* kBoardFormat = "oris.board";
+constexpr int kBoardVersion = 1;
+
+// The board's own rules; `fail(field, expected)` reports against the file being read or written.
+template <typename Fail>
+void check_board(const CalibrationBoard& b, Fail fail) {
+  for (int n : {b.columns, b.rows})
+    if (n < 2 || n > 64) fail("inner_corners", "expected 2..64 inner corners along each side, got " + std::to_string(n));
+  if ((b.columns + b.rows) % 2 == 0)
+    fail("inner_corners", "expected one even and one odd count (such as [9, 6]) so that the board has one orientation; got [" +
+                              std::to_string(b.columns) + ", " + std::to_string(b.rows) + "]");
+  if (!(b.square_m > 0.0 && b.square_m <= 1.0))
+    fail("square_m", "expected a square side in metres, in (0, 1], got " + message_number(b.square_m));
+}
+
+}  // namespace
+
+CalibrationBoard parse_calibration_board(const std::string& json_text, const std::string& path_for_errors) {
+  const nlohmann::json doc = json::parse_json(json_text, path_for_errors);
+  const json::JsonField root(doc, path_for_errors, "");
+  json::check_header(root, kBoardFormat, kBoardVersion);
+  const json::JsonField type = root.required("type");
+  if (type.as_string() != "chessboard") type.fail("expected \"chessboard\" (the one board type of version 1)");
+  CalibrationBoard board;
+  const json::JsonField corners = root.required("inner_corners");
+  corners.expect_array_size(2);
+  board.columns = corners.element(0).as_int();
+  board.rows = corners.element(1).as_int();
+  board.square_m = root.required("square_m").as_double();
+  check_board(board, [&](const char* field, const std::string& expected) {
+    throw InputError(path_for_errors, field, expected);
+  });
+  return board;
+}
+
+CalibrationBoard read_calibration_board(const std::string& path) { return parse_calibration_board(read_file(path), path); }
+
+std::string format_calibration_board(const CalibrationBoard& board) {
+  check_board(board, [](const char* field, const std::string& expected) {
+    throw InputError("(value being written)", field, expected);
+  });
+  nlohmann::ordered_json doc = json::document_header(kBoardFormat, kBoardVersion);
+  doc["type"] = "chessboard";
+  doc["inner_corners"] = {board.columns, board.rows};
+  doc["square_m"] = board.square_m;
+  return json::format_json(doc);
+}
+
+void write_calibration_board(const CalibrationBoard& board, const std::string& path) {
+  std::string text;
+  try {
+    text = format_calibration_board(board);
+  } catch (const InputError& e) {
+    throw InputError(path, e.path(), e.expected());
+  }
+  write_file_atomically(path, text);
+}
+
+}  // namespace oris::importer
