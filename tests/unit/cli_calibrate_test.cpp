@@ -121,6 +121,17 @@ TEST(CliCalibrate, SameImagesForAnyThreadCount) {
     EXPECT_EQ(read_file((dir / "1/calibration" / file).string()), read_file((dir / "2/calibration" / file).string())) << file;
 }
 
+// calib.0001.png .. calib.<count>.png of `from` copied into `to` (made).
+fs::path copy_images(const fs::path& from, const fs::path& to, int count) {
+  fs::create_directories(to);
+  for (int n = 1; n <= count; ++n) {
+    char name[32];
+    std::snprintf(name, sizeof name, "calib.%04d.png", n);
+    fs::copy_file(from / name, to / name, fs::copy_options::overwrite_existing);
+  }
+  return to;
+}
+
 TEST(CliCalibrate, BadInputsNameTheFileAndWriteNothing) {
   const Sequence& s = rendered_sequence();
   const fs::path out = s.dir / "bad.cameras.json";
@@ -134,13 +145,7 @@ TEST(CliCalibrate, BadInputsNameTheFileAndWriteNothing) {
     EXPECT_NE(run.err.find("found in 0 of"), std::string::npos) << run.err;
   }
   {  // one image of another size
-    const fs::path folder = s.dir / "resized";
-    fs::create_directories(folder);
-    for (int n = 1; n <= 60; ++n) {
-      char name[32];
-      std::snprintf(name, sizeof name, "calib.%04d.png", n);
-      fs::copy_file(s.dir / "seq/calibration/hmc_right" / name, folder / name, fs::copy_options::overwrite_existing);
-    }
+    const fs::path folder = copy_images(s.dir / "seq/calibration/hmc_right", s.dir / "resized", 60);
     write_file_atomically((folder / "calib.0007.png").string(), encode_footage_png(cv::Mat(270, 480, CV_8UC1, cv::Scalar(90))));
     const auto run = calibrate(s.board, folder / "calib.%04d.png", s.right, out);  // stops before any search
     EXPECT_EQ(run.exit_code, 1) << run.err;
@@ -148,13 +153,7 @@ TEST(CliCalibrate, BadInputsNameTheFileAndWriteNothing) {
     EXPECT_NE(run.err.find("960x540"), std::string::npos) << run.err;
   }
   {  // too few images
-    const fs::path folder = s.dir / "few";
-    fs::create_directories(folder);
-    for (int n = 1; n <= 4; ++n) {
-      char name[32];
-      std::snprintf(name, sizeof name, "calib.%04d.png", n);
-      fs::copy_file(s.dir / "seq/calibration/hmc_left" / name, folder / name, fs::copy_options::overwrite_existing);
-    }
+    const fs::path folder = copy_images(s.dir / "seq/calibration/hmc_left", s.dir / "few", 4);
     const auto run = calibrate(s.board, folder / "calib.%04d.png", s.right, out);
     EXPECT_EQ(run.exit_code, 1) << run.err;
     EXPECT_NE(run.err.find("few/calib.%04d.png"), std::string::npos) << run.err;

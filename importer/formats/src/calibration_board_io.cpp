@@ -59,13 +59,7 @@ std::string format_calibration_board(const CalibrationBoard& board) {
 }
 
 void write_calibration_board(const CalibrationBoard& board, const std::string& path) {
-  std::string text;
-  try {
-    text = format_calibration_board(board);
-  } catch (const InputError& e) {
-    throw InputError(path, e.path(), e.expected());
-  }
-  write_file_atomically(path, text);
+  write_file_atomically(path, format_for_file(path, [&] { return format_calibration_board(board); }));
 }
 
 }  // namespace oris::importer

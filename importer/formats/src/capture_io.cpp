@@ -322,16 +322,6 @@ nlohmann::ordered_json cameras_json(const std::vector<Camera>& cameras) {
   return j;
 }
 
-// Renames the file in an InputError thrown while checking a value about to be written.
-template <typename Format>
-std::string format_for(const std::string& path, Format format) {
-  try {
-    return format();
-  } catch (const InputError& e) {
-    throw InputError(path, e.path(), e.expected());
-  }
-}
-
 constexpr const char* kWrittenValue = "(value being written)";
 
 }  // namespace
@@ -478,7 +468,7 @@ std::string format_capture(const Capture& capture) {
 }
 
 void write_capture(const Capture& capture, const std::string& path) {
-  write_file_atomically(path, format_for(path, [&] { return format_capture(capture); }));
+  write_file_atomically(path, format_for_file(path, [&] { return format_capture(capture); }));
 }
 
 void validate_cameras(const std::vector<Camera>& cameras, const std::string& file) {
@@ -517,7 +507,7 @@ std::string format_cameras_file(const CamerasFile& file) {
 }
 
 void write_cameras_file(const CamerasFile& file, const std::string& path) {
-  write_file_atomically(path, format_for(path, [&] { return format_cameras_file(file); }));
+  write_file_atomically(path, format_for_file(path, [&] { return format_cameras_file(file); }));
 }
 
 std::vector<Camera> parse_cameras(const std::string& json_text, const std::string& path_for_errors) {

@@ -157,13 +157,7 @@ std::string format_overrides(const Overrides& overrides) {
 }
 
 void write_overrides(const Overrides& overrides, const std::string& path) {
-  std::string text;
-  try {
-    text = format_overrides(overrides);
-  } catch (const InputError& e) {
-    throw InputError(path, e.path(), e.expected());
-  }
-  write_file_atomically(path, text);
+  write_file_atomically(path, format_for_file(path, [&] { return format_overrides(overrides); }));
 }
 
 std::vector<std::string> overrides_outside_frames(const Overrides& overrides, int first, int last) {

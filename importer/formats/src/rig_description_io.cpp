@@ -401,13 +401,7 @@ std::string format_rig_description(const RigDescription& desc) {
 }
 
 void write_rig_description(const RigDescription& desc, const std::string& path) {
-  std::string text;
-  try {
-    text = format_rig_description(desc);
-  } catch (const InputError& e) {
-    throw InputError(path, e.path(), e.expected());  // name the file being written
-  }
-  write_file_atomically(path, text);
+  write_file_atomically(path, format_for_file(path, [&] { return format_rig_description(desc); }));
 }
 
 }  // namespace oris::importer

@@ -185,13 +185,7 @@ std::string format_weights_csv(const WeightsTable& table) {
 }
 
 void write_weights_csv(const WeightsTable& table, const std::string& path) {
-  std::string text;
-  try {
-    text = format_weights_csv(table);
-  } catch (const InputError& e) {
-    throw InputError(path, e.path(), e.expected());
-  }
-  write_file_atomically(path, text);
+  write_file_atomically(path, format_for_file(path, [&] { return format_weights_csv(table); }));
 }
 
 }  // namespace oris::importer

@@ -34,6 +34,17 @@ class InputError : public std::runtime_error {
   std::string expected_;
 };
 
+// The text `format()` returns, for writing to `path`: an InputError it throws while checking the value
+// (naming a placeholder for "the value being written") is thrown again naming `path`.
+template <class Format>
+std::string format_for_file(const std::string& path, Format format) {
+  try {
+    return format();
+  } catch (const InputError& e) {
+    throw InputError(path, e.path(), e.expected());
+  }
+}
+
 // A number for a message: 6 significant digits ("%g").
 inline std::string message_number(double v) {
   char buf[32];
