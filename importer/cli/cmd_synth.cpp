@@ -29,6 +29,7 @@
 #include "oris/importer/core/parallel_for.h"
 #include "oris/importer/footage/footage_image.h"
 #include "oris/importer/formats/calibration_board_io.h"
+#include "oris/importer/formats/registration_io.h"
 #include "oris/synth/calibration_sequence.h"
 #include "oris/synth/helmet_cameras.h"
 #include "oris/synth/synth_script.h"
@@ -150,12 +151,23 @@ CamerasFile calibration_cameras(const ArgParser& args, CommandFiles& files) {
   return helmet;
 }
 
+// Where the cameras' space sits in the helmet space `oris calibrate` recovers: the first camera's frame in
+// millimetres, x_helmet = s R0 x + s t0 with s = unit_m / 0.001.
+Registration helmet_registration(const CamerasFile& helmet) {
+  Registration r;
+  r.scale = helmet.unit_m / 0.001;
+  r.rig_to_helmet = *helmet.cameras.front().pose;
+  r.rig_to_helmet.col(3) *= r.scale;
+  return r;
+}
+
 // `oris synth calibration`: the calibration sequence of a helmet (synth/calibration_sequence.h).
 int run_synth_calibration(int argc, char** argv) {
   ArgParser args("oris synth calibration",
                  "Renders the calibration sequence of a synthetic helmet: a chessboard at many poses filmed by every "
                  "camera through its lens, into DIR/calibration/<camera>/calib.%04d.png with DIR/calibration/board.board.json, "
-                 "and the true lenses in DIR/truth.cameras.json.");
+                 "the true lenses in DIR/truth.cameras.json and the cameras' space in the calibrated helmet's "
+                 "(the first camera's frame, mm) in DIR/truth.registration.json.");
   args.option("rig", "R.rig.json", "the default helmet of this rig (when --cameras is not given)");
   args.option("cameras", "FILE.cameras.json", "the helmet: cameras with a pose (or projection) and unit_m");
   args.option("lens", "default|none|FILE", "the lenses: oris's default HMC lens where a camera has none, none "
@@ -180,12 +192,13 @@ int run_synth_calibration(int argc, char** argv) {
   const fs::path out = args.get("out");
   files.output_folder("--out", out.string());
   files.output("--out", (out / "truth.cameras.json").string());
+  files.output("--out", (out / "truth.registration.json").string());
   files.check();
   const CamerasFile helmet = calibration_cameras(args, files);
   const CalibrationSequenceFiles written = write_calibration_sequence(
       files, helmet, out, static_cast<int>(poses), static_cast<std::uint64_t>(args.get_int("seed")), static_cast<int>(threads), quiet);
-  CamerasFile truth = helmet;
-  write_cameras_file(truth, (out / "truth.cameras.json").string());
+  write_cameras_file(helmet, (out / "truth.cameras.json").string());
+  write_registration(helmet_registration(helmet), (out / "truth.registration.json").string());
   files.commit();
   if (!quiet)
     std::printf("%s: %d board poses x %zu cameras in %s, %.2f s\n", out.string().c_str(), written.poses, helmet.cameras.size(),

@@ -13,6 +13,7 @@
 #include "oris/importer/core/input_error.h"
 #include "oris/importer/footage/footage_image.h"
 #include "oris/importer/formats/capture_io.h"
+#include "oris/importer/formats/registration_io.h"
 #include "oris/render/camera.h"
 #include "oris/synth/helmet_cameras.h"
 #include "run_oris.h"
@@ -91,7 +92,16 @@ TEST(CliCalibrate, MeetsTheCalibrationGoalsOnTheSyntheticSequence) {
     EXPECT_LE(camera["rms_px"].get<double>(), 0.1) << camera["name"];
     RecordProperty("rms_px_" + camera["name"].get<std::string>(), message_number(camera["rms_px"].get<double>()));
   }
-  const auto errors = measure_calibration_error(calibrated, out.string(), read_cameras_file(s.truth.string()), s.truth.string());
+  const CamerasFile truth = read_cameras_file(s.truth.string());
+  // The truth's registration takes each true camera centre to the calibrated one (helmet mm).
+  const Registration registration = read_registration((s.dir / "seq/truth.registration.json").string());
+  EXPECT_DOUBLE_EQ(registration.scale, 1.0);  // the test helmet is in mm already
+  for (size_t c = 0; c < 2; ++c) {
+    const Eigen::Vector3d calibrated_centre = camera_centre(calibrated.cameras[c].projection);
+    const Eigen::Vector3d true_centre = registration.to_helmet(camera_centre(truth.cameras[c].projection));
+    EXPECT_LT((calibrated_centre - true_centre).norm(), 0.2) << "camera " << c << ", mm";
+  }
+  const auto errors = measure_calibration_error(calibrated, out.string(), truth, s.truth.string());
   ASSERT_EQ(errors.size(), 2u);
   for (const CameraCalibrationError& e : errors) {
     EXPECT_LE(e.focal_x_rel, 0.002) << e.camera;

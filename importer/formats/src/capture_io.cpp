@@ -52,16 +52,6 @@ std::string curve_path(size_t f, size_t c) {
 
 namespace {
 
-Projection parse_matrix34(const JsonField& f) {
-  Projection m;
-  f.expect_array_size(3);
-  for (size_t r = 0; r < 3; ++r) {
-    const auto row = f.element(r).as_double_array<4>();
-    for (size_t c = 0; c < 4; ++c) m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = row[c];
-  }
-  return m;
-}
-
 Intrinsics parse_intrinsics(const JsonField& f) {
   Intrinsics k;
   k.fx = f.required("fx").as_double();
@@ -103,6 +93,32 @@ Camera parse_camera(const JsonField& f) {
 }
 
 }  // namespace
+
+Projection parse_matrix34(const JsonField& f) {
+  Projection m;
+  f.expect_array_size(3);
+  for (size_t r = 0; r < 3; ++r) {
+    const auto row = f.element(r).as_double_array<4>();
+    for (size_t c = 0; c < 4; ++c) m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = row[c];
+  }
+  return m;
+}
+
+nlohmann::ordered_json matrix34_json(const Projection& m) {
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (int r = 0; r < 3; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+  return rows;
+}
+
+void check_rigid_pose(const Pose& pose, const std::string& file, const std::string& path) {
+  if (!pose.allFinite() || pose.cwiseAbs().maxCoeff() > kMaxMagnitude)
+    throw InputError(file, path, "expected a finite 3x4 [R | t] with entries of magnitude at most 1e100");
+  const Eigen::Matrix3d r = pose.leftCols<3>();
+  const double off = (r * r.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (!(off <= kRotationTolerance) || !(r.determinant() > 0.0))
+    throw InputError(file, path, "expected [R | t] with R a rotation (R R^T = I to 1e-6, det R = +1), R R^T is off by " +
+                                     message_number(off));
+}
 
 std::vector<Camera> parse_camera_list(const JsonField& root) {
   const JsonField cameras = root.required("cameras");
@@ -203,17 +219,7 @@ void check_lens(const Camera& c, const std::string& file, const std::string& pat
         throw InputError(file, element_path(member_path(member_path(path, "distortion"), "k"), i),
                          "expected a coefficient of magnitude at most 1000, got " + message_number(c.distortion->k[i]));
   }
-  if (c.pose) {
-    const std::string at = member_path(path, "pose");
-    const Pose& pose = *c.pose;
-    if (!pose.allFinite() || pose.cwiseAbs().maxCoeff() > kMaxMagnitude)
-      throw InputError(file, at, "expected a finite 3x4 [R | t] with entries of magnitude at most 1e100");
-    const Eigen::Matrix3d r = pose.leftCols<3>();
-    const double off = (r * r.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-    if (!(off <= kRotationTolerance) || !(r.determinant() > 0.0))
-      throw InputError(file, at, "expected [R | t] with R a rotation (R R^T = I to 1e-6, det R = +1), R R^T is off by " +
-                                     message_number(off));
-  }
+  if (c.pose) check_rigid_pose(*c.pose, file, member_path(path, "pose"));
   if (c.intrinsics && c.pose) {
     const Projection expected = compose_projection(*c.intrinsics, *c.pose);
     const double difference = (c.projection - expected).norm();
@@ -291,12 +297,6 @@ void check_curve(const Capture& capture, const CurveTrack& curve, const std::str
 }
 
 // ---- Writing ----
-
-nlohmann::ordered_json matrix34_json(const Projection& m) {
-  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-  for (int r = 0; r < 3; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
-  return rows;
-}
 
 nlohmann::ordered_json camera_json(const Camera& c) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
