@@ -21,12 +21,12 @@ target_link_libraries(oris_fuzz_load_clip PRIVATE TinyGLTF::TinyGLTF nlohmann_js
 target_compile_options(oris_fuzz_load_clip PRIVATE ${ORIS_FUZZ_FLAGS})
 target_link_options(oris_fuzz_load_clip PRIVATE ${ORIS_FUZZ_FLAGS})
 
-# oris_fuzz_{rig_description,capture,point_cache,overrides,footage_image}: the importer's file readers, compiled in with
+# oris_fuzz_{rig_description,capture,point_cache,overrides,footage_image,board,registration}: the importer's file readers, compiled in with
 # the instrumentation (oris_fuzz_importer_readers_lib: the readers and what they need, no solver).
 set(ORIS_FUZZ_READER_SOURCES formats/src/capture_io.cpp formats/src/point_cache_io.cpp formats/src/rig_description_io.cpp
     formats/src/overrides_io.cpp core/src/json_fields.cpp core/src/atomic_file.cpp core/src/commit_group.cpp
     core/src/temp_file_registry.cpp core/src/camera_projection.cpp core/src/lens.cpp footage/src/image_header.cpp
-    footage/src/footage_image.cpp)
+    footage/src/footage_image.cpp formats/src/calibration_board_io.cpp formats/src/registration_io.cpp)
 list(TRANSFORM ORIS_FUZZ_READER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/importer/)
 list(APPEND ORIS_FUZZ_READER_SOURCES ${PROJECT_SOURCE_DIR}/runtime/src/overrides.cpp)  # override_mode_name
 add_library(oris_fuzz_importer_readers_lib STATIC ${ORIS_FUZZ_READER_SOURCES})
@@ -39,8 +39,8 @@ target_link_libraries(oris_fuzz_importer_readers_lib PUBLIC Eigen3::Eigen nlohma
                       opencv_imgcodecs)
 target_compile_options(oris_fuzz_importer_readers_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                        -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-set(ORIS_FUZZ_READER_NAMES rig_description capture point_cache overrides footage_image)
-foreach(index RANGE 4)
+set(ORIS_FUZZ_READER_NAMES rig_description capture point_cache overrides footage_image board registration)
+foreach(index RANGE 6)
   list(GET ORIS_FUZZ_READER_NAMES ${index} name)
   add_executable(oris_fuzz_${name} importer_readers_fuzz.cpp)
   target_compile_definitions(oris_fuzz_${name} PRIVATE ORIS_FUZZ_READER=${index})

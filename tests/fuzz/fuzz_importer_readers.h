@@ -1,5 +1,5 @@
 // The fuzz body of the importer's file readers (rig description, capture, PC2 point cache, animator
-// overrides, footage images), shared by their libFuzzer targets (importer_readers_fuzz.cpp, one executable per reader)
+// overrides, footage images, calibration board, registration), shared by their libFuzzer targets (importer_readers_fuzz.cpp, one executable per reader)
 // and the unit test that replays seeds, the committed corpus and deterministic mutations
 // (tests/unit/importer_readers_fuzz_test.cpp).
 //
@@ -15,17 +15,19 @@
 #include <vector>
 
 #include "oris/importer/footage/footage_image.h"
+#include "oris/importer/formats/calibration_board_io.h"
 #include "oris/importer/formats/capture_io.h"
 #include "oris/importer/core/input_error.h"
 #include "oris/importer/formats/overrides_io.h"
 #include "oris/importer/formats/point_cache_io.h"
+#include "oris/importer/formats/registration_io.h"
 #include "oris/importer/formats/rig_description_io.h"
 
 namespace oris::fuzz {
 
 using namespace oris::importer;  // the readers under test
 
-enum class ImporterReader { kRigDescription, kCapture, kPointCache, kOverrides, kFootageImage };
+enum class ImporterReader { kRigDescription, kCapture, kPointCache, kOverrides, kFootageImage, kBoard, kRegistration };
 
 inline const char* importer_reader_name(ImporterReader r) {
   switch (r) {
@@ -34,6 +36,8 @@ inline const char* importer_reader_name(ImporterReader r) {
     case ImporterReader::kPointCache: return "point_cache";
     case ImporterReader::kOverrides: return "overrides";
     case ImporterReader::kFootageImage: return "footage_image";
+    case ImporterReader::kBoard: return "board";
+    case ImporterReader::kRegistration: return "registration";
   }
   return "?";
 }
@@ -78,6 +82,18 @@ inline std::string parse_and_round_trip(ImporterReader reader, const std::string
       const cv::Mat b = decode_footage_image(encode_footage_png(a, 1), "round trip");
       if (a.size() != b.size() || a.type() != b.type() || cv::norm(a, b, cv::NORM_INF) != 0.0)
         return "the footage image changed in a PNG round trip";
+      return "";
+    }
+    case ImporterReader::kBoard: {
+      const CalibrationBoard a = parse_calibration_board(bytes, kFuzzPath);
+      const CalibrationBoard b = parse_calibration_board(format_calibration_board(a), "round trip");
+      if (a.columns != b.columns || a.rows != b.rows || a.square_m != b.square_m) return "the board changed in a round trip";
+      return "";
+    }
+    case ImporterReader::kRegistration: {
+      const Registration a = parse_registration(bytes, kFuzzPath);
+      const Registration b = parse_registration(format_registration(a), "round trip");
+      if (a.scale != b.scale || a.rig_to_helmet != b.rig_to_helmet) return "the registration changed in a round trip";
       return "";
     }
   }
@@ -143,6 +159,12 @@ inline std::vector<std::string> importer_reader_seeds(ImporterReader reader) {
       cv::imencode(".jpg", grey, jpeg);
       return {encode_footage_png(grey), encode_footage_png(colour), std::string(jpeg.begin(), jpeg.end())};
     }
+    case ImporterReader::kBoard:
+      return {R"({"format": "oris.board", "version": 1, "type": "chessboard", "inner_corners": [9, 6], "square_m": 0.01})"};
+    case ImporterReader::kRegistration:
+      return {R"({"format": "oris.registration", "version": 1,
+                  "rig_to_helmet": [[0.6, 0, -0.8, 33.68], [0, 1, 0, -7.42], [0.8, 0, 0.6, 268.9]],
+                  "scale": 10})"};
     case ImporterReader::kOverrides:
       return {
           R"({"format": "oris.overrides", "version": 1, "corrective_amount": 1.0,

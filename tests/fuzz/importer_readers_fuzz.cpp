@@ -1,6 +1,6 @@
 // libFuzzer targets for the importer's readers (ORIS_BUILD_FUZZERS=ON, clang; docs/fuzzing.md): built
 // once per reader with ORIS_FUZZ_READER = 0 rig description, 1 capture, 2 PC2, 3 overrides, 4 footage
-// images. The body is
+// images, 5 calibration board, 6 registration. The body is
 // fuzz_importer_readers.h, which the unit tests also replay.
 #include <cstdio>
 #include <cstdlib>

@@ -73,7 +73,8 @@ TEST_P(ImporterReadersFuzz, DeterministicMutationsPassTheFuzzBody) {
 INSTANTIATE_TEST_SUITE_P(Readers, ImporterReadersFuzz,
                          ::testing::Values(ImporterReader::kRigDescription, ImporterReader::kCapture,
                                            ImporterReader::kPointCache, ImporterReader::kOverrides,
-                                           ImporterReader::kFootageImage),
+                                           ImporterReader::kFootageImage, ImporterReader::kBoard,
+                                           ImporterReader::kRegistration),
                          [](const ::testing::TestParamInfo<ImporterReader>& info) {
                            return std::string(fuzz::importer_reader_name(info.param));
                          });
