@@ -1,6 +1,6 @@
-// `oris synth calibration` and `oris calibrate` end to end on a reduced helmet (two 960x540 cameras with
-// oris's default HMC lenses, 14 cm apart): the calibration goals against the truth (docs/calibration.md)
-// and the bad inputs (a board file that does not match, images of another size, too few images), each
+// `oris synth calibration` and `oris calibrate` end to end on reduced helmets (two cameras with
+// oris's default HMC lenses, 14 cm apart): at 960x540 the calibration goals against the truth (docs/calibration.md)
+// and at 480x270 the bad inputs (a board file that does not match, images of another size, too few images), each
 // exit 1 naming the file with nothing written.
 #include <gtest/gtest.h>
 
@@ -24,8 +24,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A helmet in millimetres: cameras at (+-70, -20, 0) aimed at (0, 10, 165), 960x540, default lenses.
-CamerasFile reduced_helmet() {
+// A helmet in millimetres: cameras at (+-70, -20, 0) aimed at (0, 10, 165), width x height, default lenses.
+CamerasFile reduced_helmet(int width = 960, int height = 540) {
   CamerasFile file;
   file.unit_m = 0.001;
   file.space = "helmet";
@@ -33,8 +33,8 @@ CamerasFile reduced_helmet() {
   for (const auto& [name, side] : {std::pair<const char*, double>{"hmc_left", 1.0}, {"hmc_right", -1.0}}) {
     Camera c;
     c.name = name;
-    c.width = 960;
-    c.height = 540;
+    c.width = width;
+    c.height = height;
     const Eigen::Vector3d eye(70.0 * side, -20.0, 0.0);
     const Eigen::Matrix3d R = oris::render::look_at_rotation(eye, Eigen::Vector3d(0, 10, 165), Eigen::Vector3d::UnitY());
     Pose pose;
@@ -52,21 +52,20 @@ struct Sequence {
   fs::path dir, board, left, right, truth;
 };
 
-const Sequence& rendered_sequence() {
-  static const Sequence s = [] {
-    Sequence q;
-    q.dir = oris::test::fresh_temp_dir("cli_calibrate");
-    write_cameras_file(reduced_helmet(), (q.dir / "helmet.cameras.json").string());
-    const auto run = oris::test::run_oris({"synth", "calibration", "--cameras", (q.dir / "helmet.cameras.json").string(), "--out",
-                                           (q.dir / "seq").string(), "--threads", "2", "--quiet"});
-    EXPECT_EQ(run.exit_code, 0) << run.err;
-    q.board = q.dir / "seq/calibration/board.board.json";
-    q.left = q.dir / "seq/calibration/hmc_left/calib.%04d.png";
-    q.right = q.dir / "seq/calibration/hmc_right/calib.%04d.png";
-    q.truth = q.dir / "seq/truth.cameras.json";
-    return q;
-  }();
-  return s;
+// `oris synth calibration` of reduced_helmet(width, height) with `poses` poses, in a fresh folder.
+Sequence render_sequence(const std::string& name, int width, int height, int poses) {
+  Sequence q;
+  q.dir = oris::test::fresh_temp_dir(name);
+  write_cameras_file(reduced_helmet(width, height), (q.dir / "helmet.cameras.json").string());
+  const auto run = oris::test::run_oris({"synth", "calibration", "--cameras", (q.dir / "helmet.cameras.json").string(), "--out",
+                                         (q.dir / "seq").string(), "--calibration-poses", std::to_string(poses), "--threads",
+                                         "2", "--quiet"});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  q.board = q.dir / "seq/calibration/board.board.json";
+  q.left = q.dir / "seq/calibration/hmc_left/calib.%04d.png";
+  q.right = q.dir / "seq/calibration/hmc_right/calib.%04d.png";
+  q.truth = q.dir / "seq/truth.cameras.json";
+  return q;
 }
 
 oris::test::OrisRun calibrate(const fs::path& board, const fs::path& left, const fs::path& right, const fs::path& out,
@@ -78,7 +77,7 @@ oris::test::OrisRun calibrate(const fs::path& board, const fs::path& left, const
 }
 
 TEST(CliCalibrate, MeetsTheCalibrationGoalsOnTheSyntheticSequence) {
-  const Sequence& s = rendered_sequence();
+  const Sequence s = render_sequence("cli_calibrate", 960, 540, 60);
   const fs::path out = s.dir / "calibrated.cameras.json", report = s.dir / "report.json";
   const auto run = calibrate(s.board, s.left, s.right, out, {"--report", report.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -121,7 +120,7 @@ TEST(CliCalibrate, MeetsTheCalibrationGoalsOnTheSyntheticSequence) {
 
 TEST(CliCalibrate, SameImagesForAnyThreadCount) {
   const fs::path dir = oris::test::fresh_temp_dir("cli_synth_calibration_threads");
-  write_cameras_file(reduced_helmet(), (dir / "helmet.cameras.json").string());
+  write_cameras_file(reduced_helmet(480, 270), (dir / "helmet.cameras.json").string());
   for (const char* threads : {"1", "2"}) {
     const auto run = oris::test::run_oris({"synth", "calibration", "--cameras", (dir / "helmet.cameras.json").string(), "--out",
                                            (dir / threads).string(), "--calibration-poses", "3", "--threads", threads, "--quiet"});
@@ -142,8 +141,9 @@ fs::path copy_images(const fs::path& from, const fs::path& to, int count) {
   return to;
 }
 
+// None of these needs the board found, so a small, short sequence does.
 TEST(CliCalibrate, BadInputsNameTheFileAndWriteNothing) {
-  const Sequence& s = rendered_sequence();
+  const Sequence s = render_sequence("cli_calibrate_bad", 480, 270, 12);
   const fs::path out = s.dir / "bad.cameras.json";
   {  // a board file with other counts: the board is found nowhere
     const fs::path board = s.dir / "other.board.json";
@@ -155,12 +155,12 @@ TEST(CliCalibrate, BadInputsNameTheFileAndWriteNothing) {
     EXPECT_NE(run.err.find("found in 0 of"), std::string::npos) << run.err;
   }
   {  // one image of another size
-    const fs::path folder = copy_images(s.dir / "seq/calibration/hmc_right", s.dir / "resized", 60);
-    write_file_atomically((folder / "calib.0007.png").string(), encode_footage_png(cv::Mat(270, 480, CV_8UC1, cv::Scalar(90))));
+    const fs::path folder = copy_images(s.dir / "seq/calibration/hmc_right", s.dir / "resized", 12);
+    write_file_atomically((folder / "calib.0007.png").string(), encode_footage_png(cv::Mat(135, 240, CV_8UC1, cv::Scalar(90))));
     const auto run = calibrate(s.board, folder / "calib.%04d.png", s.right, out);  // stops before any search
     EXPECT_EQ(run.exit_code, 1) << run.err;
     EXPECT_NE(run.err.find("calib.0007.png"), std::string::npos) << run.err;
-    EXPECT_NE(run.err.find("960x540"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("480x270"), std::string::npos) << run.err;
   }
   {  // too few images
     const fs::path folder = copy_images(s.dir / "seq/calibration/hmc_left", s.dir / "few", 4);
