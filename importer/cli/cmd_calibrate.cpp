@@ -183,7 +183,7 @@ int run_calibrate(int argc, char** argv) {
         const BoardImage& image = found[c].images[i];
         const cv::Mat picture = qa_picture(*reader.read(image.frame), image, calibration.cameras[c].images[i], calibration.cameras[c], board);
         write_file_atomically((qa / found[c].camera / ("calib." + std::to_string(image.frame) + ".png")).string(),
-                              encode_footage_png(picture, 1));
+                              encode_footage_png(picture));
       }
     }
   }

@@ -79,7 +79,7 @@ inline std::string parse_and_round_trip(ImporterReader reader, const std::string
     }
     case ImporterReader::kFootageImage: {
       const cv::Mat a = decode_footage_image(bytes, kFuzzPath);
-      const cv::Mat b = decode_footage_image(encode_footage_png(a, 1), "round trip");
+      const cv::Mat b = decode_footage_image(encode_footage_png(a, PngPacking::noisy), "round trip");
       if (a.size() != b.size() || a.type() != b.type() || cv::norm(a, b, cv::NORM_INF) != 0.0)
         return "the footage image changed in a PNG round trip";
       return "";

@@ -40,9 +40,12 @@ cv::Mat footage_grey8(const cv::Mat& image) {
   return grey;
 }
 
-std::string encode_footage_png(const cv::Mat& image, int compression) {
+std::string encode_footage_png(const cv::Mat& image, PngPacking packing) {
   std::vector<unsigned char> bytes;
-  cv::imencode(".png", image, bytes, {cv::IMWRITE_PNG_COMPRESSION, compression});
+  if (packing == PngPacking::noisy)
+    cv::imencode(".png", image, bytes, {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY});
+  else
+    cv::imencode(".png", image, bytes, {cv::IMWRITE_PNG_COMPRESSION, 3});
   return std::string(bytes.begin(), bytes.end());
 }
 
