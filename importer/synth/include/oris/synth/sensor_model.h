@@ -1,7 +1,7 @@
 // SensorModel: what a helmet camera's optics and sensor do to the light that reaches them, for the
 // synthetic footage and calibration sequence: a Gaussian blur (the lens's point spread), radial
 // vignetting, photon shot noise and read noise, then 8-bit quantization. Radiance 1.0 is 255 DN at the
-// image centre before noise. Deterministic for a SynthRandom (noise drawn in row-major order); safe from
+// image centre before noise. Deterministic for a SynthRandom (noise drawn in row-major order, four values per draw); safe from
 // any thread with its own generator.
 #pragma once
 

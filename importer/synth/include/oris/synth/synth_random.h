@@ -16,7 +16,9 @@ enum class RandomStream : std::uint64_t {
   marker_dropout = 2,
   curve_noise = 3,
   board_pose = 4,    // the calibration sequence's board poses (frame: the pose)
-  sensor_noise = 5,  // read and shot noise of a rendered image (frame, camera)
+  sensor_noise = 5,  // read and shot noise of a calibration image (frame: the pose, camera)
+  footage_paint = 6, // the extra stipple dots and smudges (frame 0, camera 0)
+  footage_noise = 7, // read and shot noise of a footage frame (frame index, camera)
 };
 
 class SynthRandom {
