@@ -1,6 +1,9 @@
 // `oris synth --rig R.rig.json --weights W.csv --out DIR [--noise-px S] [--dropout P] [--seed N]
 // [--cameras FILE.json]`: renders a ground-truth performance through helmet cameras into
 // DIR/capture.json, DIR/truth.pc2 and DIR/truth_weights.csv (and DIR/cameras.json, the helmet rig used).
+// With `--footage [--lens default|none|FILE] [--video] [--rgb] [--motion-blur N] [--calibration-poses N]` also
+// what the helmet cameras film (DIR/footage, footage_output.h), the truth a perfect tracker returns
+// (DIR/truth_tracks.json), the true lenses and registration, and the helmet's calibration sequence.
 //
 // `oris synth script --out W.csv [--frames N] [--first-frame F]` writes the scripted demo performance
 // (synth_script.h) as a weights CSV.
@@ -15,6 +18,7 @@
 
 #include "arg_parser.h"
 #include "command_files.h"
+#include "footage_output.h"
 #include "commands.h"
 #include "oris/importer/formats/capture_io.h"
 #include "oris/importer/core/input_error.h"
@@ -32,6 +36,7 @@
 #include "oris/importer/formats/registration_io.h"
 #include "oris/synth/calibration_sequence.h"
 #include "oris/synth/helmet_cameras.h"
+#include "oris/synth/helmet_footage.h"
 #include "oris/synth/synth_script.h"
 #include "oris/synth/synthesize.h"
 
@@ -115,6 +120,28 @@ int run_synth_script(int argc, char** argv) {
   return 0;
 }
 
+// --lens: each camera through the default HMC lens (where it has none), a pinhole (`none`), or the lens of
+// FILE's camera of the same name.
+void apply_lenses(std::vector<Camera>& cameras, const std::string& lens) {
+  std::optional<CamerasFile> lens_file;
+  if (lens != "default" && lens != "none") lens_file = read_cameras_file(lens);
+  for (size_t i = 0; i < cameras.size(); ++i) {
+    Camera& c = cameras[i];
+    if (lens_file) {
+      const auto it = std::find_if(lens_file->cameras.begin(), lens_file->cameras.end(), [&](const Camera& l) { return l.name == c.name; });
+      if (it == lens_file->cameras.end() || !it->intrinsics)
+        throw InputError(lens, "cameras", "expected a camera \"" + c.name + "\" with intrinsics (its lens)");
+      c = synth::with_lens(c, it->lens());
+    } else if (lens == "none") {
+      Lens pinhole = c.intrinsics ? c.lens() : synth::default_hmc_lens(int(i), c.width, c.height);
+      pinhole.distortion = Distortion{};
+      c = synth::with_lens(c, pinhole);
+    } else if (!c.intrinsics || !c.distortion) {
+      c = synth::with_lens(c, synth::default_hmc_lens(int(i), c.width, c.height));
+    }
+  }
+}
+
 // The cameras of `oris synth calibration`: --cameras (with its lenses, else the default lens) or the
 // default helmet of --rig, through --lens (default, none, or the lenses of FILE's cameras by name).
 CamerasFile calibration_cameras(const ArgParser& args, CommandFiles& files) {
@@ -130,24 +157,7 @@ CamerasFile calibration_cameras(const ArgParser& args, CommandFiles& files) {
     helmet.unit_m = loaded.description.unit_m;
     helmet.space = "rig";
   }
-  const std::string lens = args.get("lens");
-  std::optional<CamerasFile> lens_file;
-  if (lens != "default" && lens != "none") lens_file = read_cameras_file(lens);
-  for (size_t i = 0; i < helmet.cameras.size(); ++i) {
-    Camera& c = helmet.cameras[i];
-    if (lens_file) {
-      const auto it = std::find_if(lens_file->cameras.begin(), lens_file->cameras.end(), [&](const Camera& l) { return l.name == c.name; });
-      if (it == lens_file->cameras.end() || !it->intrinsics)
-        throw InputError(lens, "cameras", "expected a camera \"" + c.name + "\" with intrinsics (its lens)");
-      c = synth::with_lens(c, it->lens());
-    } else if (lens == "none") {
-      Lens pinhole = c.intrinsics ? c.lens() : synth::default_hmc_lens(int(i), c.width, c.height);
-      pinhole.distortion = Distortion{};
-      c = synth::with_lens(c, pinhole);
-    } else if (!c.intrinsics || !c.distortion) {
-      c = synth::with_lens(c, synth::default_hmc_lens(int(i), c.width, c.height));
-    }
-  }
+  apply_lenses(helmet.cameras, args.get("lens"));
   return helmet;
 }
 
@@ -226,8 +236,24 @@ int run_synth(int argc, char** argv) {
   args.option("fps", "FPS", "frames per second of the capture", false, "30");
   args.option("threads", "N", "frames rendered in parallel (the result does not depend on it)", false,
               std::to_string(std::max(1u, std::min(8u, std::thread::hardware_concurrency()))));
+  args.flag("footage", "also render what the helmet cameras film into DIR/footage, a calibration sequence into "
+            "DIR/calibration, and the truth a perfect tracker returns (truth_tracks.json, truth.cameras.json, "
+            "truth.registration.json)");
+  args.option("lens", "default|none|FILE", "with --footage, the lenses: oris's default HMC lens where a camera has none, "
+              "none (pinhole), or the lenses of FILE's cameras by name", false, "default");
+  args.flag("video", "with --footage, also one lossless video per camera (FFV1): DIR/footage/<camera>.mkv");
+  args.flag("rgb", "with --footage, 8-bit colour footage instead of 8-bit grey");
+  args.option("motion-blur", "N", "with --footage, render N instants over the open shutter (half a frame) and average "
+              "them (1: none)", false, "1");
+  args.option("calibration-poses", "N", "with --footage, board poses in the calibration sequence", false, "60");
   args.flag("quiet", "no progress bar and no summary");
   if (!args.parse(argc, argv)) return 0;
+  const bool footage = args.has("footage");
+  for (const char* flag : {"video", "rgb"})
+    if (args.has(flag) && !footage) throw UsageError(std::string("oris synth: --") + flag + " needs --footage");
+  const long motion_blur = args.get_int("motion-blur"), calibration_poses = args.get_int("calibration-poses");
+  if (motion_blur < 1 || motion_blur > 16) throw UsageError("oris synth: --motion-blur must be in 1..16");
+  if (calibration_poses < 1 || calibration_poses > 10000) throw UsageError("oris synth: --calibration-poses must be in 1..10000");
 
   synth::SynthOptions options;
   options.noise_px = args.get_double("noise-px");
@@ -250,9 +276,13 @@ int run_synth(int argc, char** argv) {
   files.input("--rig", rig_path);
   files.input("--weights", weights_path);
   if (args.has("cameras")) files.input("--cameras", args.get("cameras"));
+  if (footage && args.get("lens") != "default" && args.get("lens") != "none") files.input("--lens", args.get("lens"));
   files.output_folder("--out", out.string());
   for (const char* name : {"capture.json", "cameras.json", "truth.pc2", "truth_weights.csv"})
     files.output("--out", (out / name).string());
+  if (footage)
+    for (const char* name : {"truth_tracks.json", "truth.cameras.json", "truth.registration.json"})
+      files.output("--out", (out / name).string());
   files.check();
   const LoadedRig loaded = load_rig(rig_path);
   files.input("the rig's mesh", loaded.mesh_path);
@@ -288,6 +318,10 @@ int run_synth(int argc, char** argv) {
 
   std::vector<Camera> cameras;
   if (args.has("cameras")) cameras = read_cameras(args.get("cameras"));
+  if (footage) {  // the capture's cameras become the ideal pinholes of their lenses
+    if (cameras.empty()) cameras = synth::default_helmet_cameras(rig, desc);
+    apply_lenses(cameras, args.get("lens"));
+  }
   const synth::SynthScene scene = synth::make_synth_scene(rig, desc, cameras, rig_path);
 
 
@@ -313,6 +347,28 @@ int run_synth(int argc, char** argv) {
   truth.frames = table.frames;
   truth.values = weights;
   write_weights_csv(truth, (out / "truth_weights.csv").string());
+  std::optional<FootageOutput> written_footage;
+  std::optional<CalibrationSequenceFiles> written_calibration;
+  if (footage) {
+    synth::SynthOptions perfect = options;  // what a perfect tracker returns: no noise, no dropouts
+    perfect.noise_px = 0.0;
+    perfect.dropout = 0.0;
+    write_capture(synth::synthesize_capture(scene, weights, table.frames, fps, perfect), (out / "truth_tracks.json").string());
+    CamerasFile helmet;
+    helmet.cameras = used;
+    helmet.unit_m = desc.unit_m;
+    helmet.space = "rig";
+    synth::FootageOptions look;
+    look.rgb = args.has("rgb");
+    look.shutter_samples = static_cast<int>(motion_blur);
+    const synth::FootageScene shot = synth::make_footage_scene(scene, options.seed);
+    written_footage = write_footage(files, shot, weights, table.frames, fps, look, options.seed, out.string(), args.has("video"),
+                                    options.threads, quiet);
+    written_calibration = write_calibration_sequence(files, helmet, out, static_cast<int>(calibration_poses), options.seed,
+                                                     options.threads, quiet);
+    write_cameras_file(helmet, (out / "truth.cameras.json").string());
+    write_registration(helmet_registration(helmet), (out / "truth.registration.json").string());
+  }
   files.commit();
 
   if (!quiet) {
@@ -329,6 +385,9 @@ int run_synth(int argc, char** argv) {
     std::printf("  markers seen per frame (all cameras): %.1f, bundles per frame: %.1f\n",
                 static_cast<double>(markers) / n, static_cast<double>(bundles) / n);
     std::printf("  curves traced: %zu of %zu (%.1f per frame)\n", curves, expected_curves, static_cast<double>(curves) / n);
+    if (written_footage)
+      std::printf("  footage: %s (%.3f s per frame), calibration: %d board poses in %s\n", written_footage->folder.c_str(),
+                  written_footage->seconds_per_frame, written_calibration->poses, written_calibration->folder.c_str());
     std::printf("  %.2f s (%d threads)\n", seconds, options.threads);
   }
   return 0;
