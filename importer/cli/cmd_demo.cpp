@@ -12,6 +12,7 @@
 #include "arg_parser.h"
 #include "commands.h"
 #include "oris/importer/formats/overrides_io.h"
+#include "oris/importer/formats/weights_csv_io.h"
 
 using namespace oris::importer;
 
@@ -101,15 +102,25 @@ struct DemoPaths {
   const std::string creature_baked = (out / "creature-baked.pc2").string();
   const std::string overrides = (out / "overrides.json").string();
   const std::string helmet_shot = (out / "helmet").string();
+  const std::string footage_performance = (out / "footage-performance.csv").string();
   const std::string helmet = (out / "helmet.cameras.json").string();
   const std::string calibration_report = (out / "calibration-report.json").string();
   const std::string calibration_error = (out / "calibration-vs-truth.json").string();
 };
 
-// The helmet's calibration sequence through the default HMC lenses, calibrated, against its truth.
+// Six frames of the performance as the helmet films them (a smile, a blink), with the helmet's calibration
+// sequence through the same wide HMC lenses; the helmet calibrated, against its truth.
 int calibrate_demo_helmet(const DemoPaths& p) {
-  if (int rc = run_step("film the helmet's calibration sequence: a chessboard at 30 poses through wide HMC lenses",
-                        run_synth, {"synth", "calibration", "--rig", p.rig, "--out", p.helmet_shot, "--calibration-poses", "30"}))
+  const WeightsTable performance = read_weights_csv(p.performance);
+  WeightsTable slice = performance;
+  constexpr int kFirst = 37, kCount = 6;  // a smile and the blink at row 40
+  slice.frames.assign(performance.frames.begin() + kFirst, performance.frames.begin() + kFirst + kCount);
+  slice.values = performance.values.middleRows(kFirst, kCount);
+  write_weights_csv(slice, p.footage_performance);
+  if (int rc = run_step("film six frames with the helmet cameras (skin, painted dots, eyes, wide lenses, sensor noise) "
+                        "and the helmet's calibration sequence: a chessboard at 30 poses through the same lenses",
+                        run_synth, {"synth", "--rig", p.rig, "--weights", p.footage_performance, "--out", p.helmet_shot,
+                                    "--footage", "--calibration-poses", "30"}))
     return rc;
   const std::string board = p.helmet_shot + "/calibration/board.board.json";
   if (int rc = run_step("calibrate the helmet: lenses, then the cameras' relative pose (OpenCV)", run_calibrate,
@@ -255,8 +266,10 @@ void print_demo_contents(const DemoPaths& p, int viewer) {
   std::printf("  %-34s every creature frame, baked by the runtime\n", "creature-baked.pc2");
   std::printf("  %-34s actor and creature at frames 36 and 66, front and mouth\n", "{actor,creature}-{36,66}-*.png");
   std::printf("  %-34s animator overrides, and frame 66 rendered with them\n", "overrides.json, actor-66-overrides.png");
-  std::printf("  %-34s the helmet's calibration sequence (chessboard, both cameras) and true lenses\n",
-              "helmet/calibration, truth.cameras.json");
+  std::printf("  %-34s six frames as each helmet camera films them (PNG, 1920x1080 grey), what a perfect tracker\n"
+              "  %-34s returns from them, the true lenses\n",
+              "helmet/footage/<camera>/", "helmet/truth_tracks.json, truth.cameras.json");
+  std::printf("  %-34s the helmet's calibration sequence (chessboard, both cameras, the same lenses)\n", "helmet/calibration");
   std::printf("  %-34s the calibrated helmet, its report, and its error against the truth\n",
               "helmet.cameras.json, calibration-*.json");
   if (viewer == 0)
