@@ -70,6 +70,23 @@ out vec4 frag_color;
 void main() { frag_color = vertex_color; }
 )";
 
+// The footage: a textured rectangle over the whole camera image.
+const char* kBackdropVertex = R"(#version 330 core
+layout(location = 0) in vec2 corner;  // 0..1, image x right and y down
+out vec2 uv;
+void main() {
+  uv = corner;
+  gl_Position = vec4(2.0 * corner.x - 1.0, 1.0 - 2.0 * corner.y, 0.0, 1.0);
+}
+)";
+
+const char* kBackdropFragment = R"(#version 330 core
+in vec2 uv;
+uniform sampler2D footage;
+out vec4 frag_color;
+void main() { frag_color = vec4(texture(footage, uv).rgb, 1.0); }
+)";
+
 void check_gl(const char* step) { render::check_gl_error("Solver QA view", step); }
 
 GLuint link_program(const char* vertex, const char* fragment, const char* name) {
@@ -166,9 +183,9 @@ bool depth_range(const Projection& P, const float* positions, int vertex_count, 
 }  // namespace
 
 struct CaptureQaView::State {
-  GLuint mesh_program = 0, overlay_program = 0;
-  GLuint mesh_vao = 0, overlay_vao = 0;
-  GLuint mesh_positions = 0, mesh_indices = 0, overlay_vertices = 0;
+  GLuint mesh_program = 0, overlay_program = 0, backdrop_program = 0;
+  GLuint mesh_vao = 0, overlay_vao = 0, backdrop_vao = 0;
+  GLuint mesh_positions = 0, mesh_indices = 0, overlay_vertices = 0, backdrop_corners = 0, backdrop_texture = 0;
   GLint clip_from_rig = -1, eye = -1, color = -1, ambient = -1, headlight = -1, image_size = -1;
 };
 
@@ -177,8 +194,10 @@ CaptureQaView::CaptureQaView() : state_(std::make_unique<State>()) {
   s.mesh_program = link_program(kMeshVertex, kMeshFragment, "mesh");
   try {
     s.overlay_program = link_program(kOverlayVertex, kOverlayFragment, "overlay");
+    s.backdrop_program = link_program(kBackdropVertex, kBackdropFragment, "footage backdrop");
   } catch (...) {
     glDeleteProgram(s.mesh_program);
+    if (s.overlay_program) glDeleteProgram(s.overlay_program);
     throw;
   }
   s.clip_from_rig = glGetUniformLocation(s.mesh_program, "clip_from_rig");
@@ -207,6 +226,22 @@ CaptureQaView::CaptureQaView() : state_(std::make_unique<State>()) {
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<const void*>(2 * sizeof(float)));
 
+  glGenVertexArrays(1, &s.backdrop_vao);
+  glGenBuffers(1, &s.backdrop_corners);
+  glBindVertexArray(s.backdrop_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, s.backdrop_corners);
+  const float corners[12] = {0, 0, 1, 0, 1, 1, 0, 0, 1, 1, 0, 1};
+  glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  glGenTextures(1, &s.backdrop_texture);
+  glBindTexture(GL_TEXTURE_2D, s.backdrop_texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   check_gl("setup");
@@ -215,16 +250,19 @@ CaptureQaView::CaptureQaView() : state_(std::make_unique<State>()) {
 CaptureQaView::~CaptureQaView() {
   if (!state_) return;
   State& s = *state_;
-  const GLuint buffers[] = {s.mesh_positions, s.mesh_indices, s.overlay_vertices};
-  glDeleteBuffers(3, buffers);
-  const GLuint arrays[] = {s.mesh_vao, s.overlay_vao};
-  glDeleteVertexArrays(2, arrays);
+  const GLuint buffers[] = {s.mesh_positions, s.mesh_indices, s.overlay_vertices, s.backdrop_corners};
+  glDeleteBuffers(4, buffers);
+  const GLuint arrays[] = {s.mesh_vao, s.overlay_vao, s.backdrop_vao};
+  glDeleteVertexArrays(3, arrays);
+  glDeleteTextures(1, &s.backdrop_texture);
   glDeleteProgram(s.mesh_program);
   glDeleteProgram(s.overlay_program);
+  glDeleteProgram(s.backdrop_program);
 }
 
 void CaptureQaView::draw(const float* positions, int vertex_count, const std::uint32_t* triangles, int triangle_count,
-                         const CaptureQaFrame& frame, const QaViewport& viewport, const CaptureQaStyle& style) {
+                         const CaptureQaFrame& frame, const QaViewport& viewport, const CaptureQaStyle& style,
+                         const QaBackdrop* backdrop) {
   if (vertex_count < 0 || triangle_count < 0 || (vertex_count > 0 && !positions) || (triangle_count > 0 && !triangles))
     throw std::invalid_argument("Solver QA view: expected the mesh's positions and triangles");
   for (size_t i = 0; i < static_cast<size_t>(triangle_count) * 3; ++i)
@@ -232,6 +270,10 @@ void CaptureQaView::draw(const float* positions, int vertex_count, const std::ui
       throw std::invalid_argument("Solver QA view: triangle " + std::to_string(i / 3) + " names vertex " +
                                   std::to_string(triangles[i]) + ", outside the mesh's " +
                                   std::to_string(vertex_count) + " vertices");
+  if (backdrop && (backdrop->width != frame.camera.width || backdrop->height != frame.camera.height || !backdrop->rgb))
+    throw std::invalid_argument("Solver QA view: the footage of " + frame.camera.name + " is " + std::to_string(backdrop->width) +
+                                "x" + std::to_string(backdrop->height) + ", expected the camera's " +
+                                std::to_string(frame.camera.width) + "x" + std::to_string(frame.camera.height));
   const QaViewport fit = fit_camera_image(frame.camera, viewport);
   if (fit.width <= 0 || fit.height <= 0) return;
   State& s = *state_;
@@ -247,8 +289,23 @@ void CaptureQaView::draw(const float* positions, int vertex_count, const std::ui
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
 
+  if (backdrop) {
+    glDisable(GL_DEPTH_TEST);  // behind everything: it writes no depth
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, s.backdrop_texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, backdrop->width, backdrop->height, 0, GL_RGB, GL_UNSIGNED_BYTE, backdrop->rgb);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glUseProgram(s.backdrop_program);
+    glUniform1i(glGetUniformLocation(s.backdrop_program, "footage"), 0);
+    glBindVertexArray(s.backdrop_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    check_gl("the footage draw");
+  }
+
   double near_depth = 0.0, far_depth = 0.0;
-  if (style.draw_mesh && triangle_count > 0 &&
+  if (style.draw_mesh && (!backdrop || style.draw_mesh_over_footage) && triangle_count > 0 &&
       depth_range(frame.camera.projection, positions, vertex_count, &near_depth, &far_depth)) {
     render::PinholeCamera camera;
     camera.projection = frame.camera.projection;

@@ -81,6 +81,7 @@ struct CaptureQaStyle {
   std::array<float, 3> mesh_color{0.78f, 0.66f, 0.60f};
   float ambient = 0.25f, headlight = 0.75f;  // flat shading, light at the camera
   bool draw_mesh = true;
+  bool draw_mesh_over_footage = false;  // with a QaBackdrop: the footage instead of the mesh (the paper's Figure 4a)
 
   std::array<float, 4> tracked_color{0.10f, 0.90f, 0.20f, 1.0f};  // green dots
   std::array<float, 4> solved_color{1.00f, 0.15f, 0.85f, 1.0f};   // magenta crosses
@@ -95,6 +96,13 @@ struct CaptureQaStyle {
   // Where the picture is drawn smaller than the camera's size, the overlays shrink with it, down to
   // this fraction of the sizes above (1: never shrink), so a small panel is not all dots.
   float overlay_min_scale = 0.5f;
+};
+
+// The camera's footage frame behind the overlays: 8-bit RGB, rows top first, the camera's width x height,
+// already undistorted into the camera's ideal pinhole (footage_backdrop.h), so the overlays' pixels land on it.
+struct QaBackdrop {
+  int width = 0, height = 0;
+  const std::uint8_t* rgb = nullptr;  // width x height x 3 bytes, tightly packed
 };
 
 // Where in the viewport the camera's picture lands: the camera image fitted inside it, aspect kept,
@@ -129,10 +137,12 @@ class CaptureQaView {
   // overlays of `frame`, in that rectangle only (scissored). Near and far planes bracket the mesh.
   // The GL state it changes (viewport, scissor, depth test, blending, program, bindings) is restored to
   // GL defaults (depth test and scissor off, blending off, program and vertex array 0) on return, the
-  // viewport to `viewport`. Throws std::invalid_argument for a triangle outside the vertices, and
-  // std::runtime_error for a GL error.
+  // viewport to `viewport`. With `backdrop`, the footage fills the picture first and the mesh is drawn only with
+  // style.draw_mesh_over_footage. Throws std::invalid_argument for a triangle outside the vertices or a backdrop
+  // of another size than the camera's, and std::runtime_error for a GL error.
   void draw(const float* positions, int vertex_count, const std::uint32_t* triangles, int triangle_count,
-            const CaptureQaFrame& frame, const QaViewport& viewport, const CaptureQaStyle& style = {});
+            const CaptureQaFrame& frame, const QaViewport& viewport, const CaptureQaStyle& style = {},
+            const QaBackdrop* backdrop = nullptr);
 
  private:
   struct State;

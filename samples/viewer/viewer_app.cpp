@@ -8,6 +8,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <map>
 #include <cstdio>
 #include <cstdlib>
 
@@ -24,6 +25,7 @@
 #include "viewer_ui.h"
 #if ORIS_VIEWER_HAS_QA
 #include "capture_qa_view.h"
+#include "footage_backdrop.h"
 
 using namespace oris::importer;
 #endif
@@ -41,6 +43,8 @@ std::optional<ViewerOptions> parse_viewer_options(int argc, char** argv) {
   args.option("overrides", "O.json", "animator overrides (oris.overrides, spec/formats.md) to start from");
   args.option("capture", "CAPTURE.capture.json", "the capture the clip was solved from (the Solver QA view; needs --rig)");
   args.option("rig", "RIG.rig.json", "the actor's rig description (markers, for the Solver QA view)");
+  args.repeated_option("footage", "NAME=PATTERN", "a helmet camera's footage (frame pattern or video) behind the Solver QA "
+                       "view, undistorted with the capture camera's lens (needs --capture)");
   args.option("screenshot", "OUT.png", "render one frame headless (OSMesa, no window or display), panels included");
   args.option("frame", "N", "the capture frame to show (default: the clip's first)");
   args.option("bake", "OUT.glb", "write the clip with the overrides applied (plays anywhere without them)");
@@ -58,6 +62,9 @@ std::optional<ViewerOptions> parse_viewer_options(int argc, char** argv) {
                              std::pair{"bake", &o.bake}, std::pair{"script", &o.script}})
     if (args.has(flag)) *field = args.get(flag);
   if (args.has("frame")) o.frame = args.get_int("frame");
+  o.footage = args.list("footage");
+  if (!o.footage.empty() && o.capture.empty())
+    throw cli::UsageError("oris-viewer: --footage needs --capture and --rig (the footage is the Solver QA view's backdrop)");
   const long w = args.get_int("width"), h = args.get_int("height");
   if (w < 320 || h < 240 || w > 8192 || h > 8192)
     throw cli::UsageError("oris-viewer: --width and --height expect 320..8192 x 240..8192 pixels, got " +
@@ -91,6 +98,7 @@ struct ViewerApp::Qa {
   Capture capture;
   LoadedRig rig;
 #if ORIS_VIEWER_HAS_QA
+  std::map<std::string, std::unique_ptr<FootageBackdrop>> footage;  // by camera name
   std::unique_ptr<CaptureQaView> view;
 #endif
   std::string summary;
@@ -138,6 +146,16 @@ ViewerApp::ViewerApp(const ViewerOptions& options) : options_(options) {
     qa_->rig = load_rig(options.rig);
     validate_capture_against_rig(qa_->capture, qa_->rig.description, options.capture);
     if (qa_->capture.cameras.empty()) throw InputError(options.capture, "cameras", "at least one helmet camera");
+#if ORIS_VIEWER_HAS_QA
+    for (const std::string& argument : options.footage) {
+      const FootageSource source = parse_footage_source(argument, "--footage");
+      const int c = qa_->capture.find_camera(source.camera);
+      if (c < 0) throw InputError(options.capture, "cameras", "a camera \"" + source.camera + "\" (named by --footage " + argument + ")");
+      if (qa_->footage.count(source.camera)) throw cli::UsageError("oris-viewer: --footage names camera " + source.camera + " twice");
+      qa_->footage[source.camera] =
+          std::make_unique<FootageBackdrop>(qa_->capture.cameras[size_t(c)], source.path, qa_->capture.first_frame);
+    }
+#endif
   }
 }
 
@@ -261,9 +279,20 @@ void ViewerApp::frame(int width, int height, double dt_s) {
     const std::string camera = qa_->capture.find_camera(chosen) >= 0 ? chosen : qa_->capture.cameras.front().name;
     const CaptureQaFrame f = make_capture_qa_frame(qa_->capture, qa_->rig.description, state_->current_frame(),
                                                    camera, rig_units.data(), nv);
+    // The camera's footage frame behind the overlays; a frame that cannot be read says why in the panel.
+    std::optional<QaBackdrop> backdrop;
+    std::string footage_note;
+    if (const auto it = qa_->footage.find(camera); it != qa_->footage.end()) {
+      try {
+        backdrop = it->second->frame(state_->current_frame());
+        if (!backdrop) footage_note = "; no footage frame " + std::to_string(state_->current_frame()) + " (dropped)";
+      } catch (const InputError& e) {
+        footage_note = std::string("; footage: ") + e.what();
+      }
+    }
     qa_->view->draw(rig_units.data(), nv, node.triangles().data(), int(node.triangle_count()), f,
-                    {layout.qa.x, layout.qa.y, layout.qa.width, layout.qa.height});
-    qa_->summary = summary_text(f);
+                    {layout.qa.x, layout.qa.y, layout.qa.width, layout.qa.height}, {}, backdrop ? &*backdrop : nullptr);
+    qa_->summary = summary_text(f) + footage_note;
   }
 #else
   if (qa_) qa_->summary = "the Solver QA view is not built (samples/viewer/capture_qa_view.h missing)";

@@ -17,11 +17,12 @@ namespace oris::viewer {
 
 struct ViewerOptions {
   std::string clip, overrides, capture, rig, screenshot, bake, script;
+  std::vector<std::string> footage;  // NAME=PATH per helmet camera (the Solver QA view's backdrop; needs capture)
   std::optional<long> frame;
   int width = 1280, height = 720;  // window or screenshot size, pixels
 };
 
-// `oris-viewer [CLIP.glb] [--overrides O.json] [--capture C.capture.json --rig R.rig.json]
+// `oris-viewer [CLIP.glb] [--overrides O.json] [--capture C.capture.json --rig R.rig.json [--footage NAME=PATTERN ...]]
 // [--screenshot OUT.png --frame N] [--bake OUT.glb] [--width W --height H] [--script FILE]`.
 // nullopt when --help was asked for (printed on stdout). Throws cli::UsageError (exit 2), also for
 // --screenshot, --bake, --overrides, --capture or --frame without CLIP.glb (refused, not kept for later).

@@ -1,7 +1,7 @@
 // The viewer's Solver QA view (samples/viewer/capture_qa_view.h) on a synthetic capture of the
 // procedural rig made by `oris synth`, drawn on an OSMesa context with the ground-truth mesh and the
 // neutral: where the dots, crosses and curves land in the read-back picture, and the reprojection
-// summary.
+// summary; the footage backdrop behind them (footage_backdrop.h), undistorted through the camera's lens.
 #include <gtest/gtest.h>
 
 #define GL_GLEXT_PROTOTYPES 1
@@ -16,6 +16,12 @@
 #include <vector>
 
 #include "capture_qa_view.h"
+#include "footage_backdrop.h"
+#include "oris/importer/core/atomic_file.h"
+#include "oris/importer/core/input_error.h"
+#include "oris/importer/core/lens.h"
+#include "oris/importer/footage/footage_image.h"
+#include <opencv2/imgproc.hpp>
 #include "oris/importer/core/camera_projection.h"
 #include "oris/importer/formats/capture_io.h"
 #include "oris/importer/formats/point_cache_io.h"
@@ -101,7 +107,8 @@ CaptureQaFrame qa_frame(const std::vector<float>& mesh, int frame = kFrame,
 // The QA view of `frame` with `mesh`, drawn into a `width` x `height` framebuffer at `viewport`,
 // read back top row first (image order).
 oris::render::RgbaImage draw_qa(const std::vector<float>& mesh, const CaptureQaFrame& frame, int width, int height,
-                                const QaViewport& viewport, const CaptureQaStyle& style) {
+                                const QaViewport& viewport, const CaptureQaStyle& style,
+                                const oris::viewer::QaBackdrop* backdrop = nullptr) {
   static oris::render::OffscreenContext gl(64, 64);
   gl.bind_framebuffer(width, height);
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
@@ -109,7 +116,7 @@ oris::render::RgbaImage draw_qa(const std::vector<float>& mesh, const CaptureQaF
   {
     CaptureQaView view;
     view.draw(mesh.data(), static_cast<int>(mesh.size() / 3), shot().triangles.data(),
-              static_cast<int>(shot().triangles.size() / 3), frame, viewport, style);
+              static_cast<int>(shot().triangles.size() / 3), frame, viewport, style, backdrop);
   }
   oris::render::RgbaImage bottom_up(width, height);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -451,6 +458,94 @@ TEST(CaptureQaView, ScalesThePictureIntoAViewportOfAnotherSize) {
   EXPECT_TRUE(has_color(image, 500, top + 542, black));  // below it
   EXPECT_TRUE(has_color(image, 22, top + 2, style.background));  // inside it, top-left corner
   if (const char* png = std::getenv("ORIS_QA_VIEW_PNG")) oris::render::write_png(image, png);
+}
+
+TEST(CaptureQaView, DrawsTheFootageBackdropInsteadOfTheMeshUnderTheOverlays) {
+  const CaptureQaStyle style = test_style();
+  const CaptureQaFrame f = qa_frame(shot().truth_frame);
+  const int w = f.camera.width, h = f.camera.height;
+  std::vector<std::uint8_t> rgb(size_t(w) * size_t(h) * 3);
+  auto checker = [](int x, int y) { return std::uint8_t(((x / 16 + y / 16) % 2) ? 220 : 30); };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c) rgb[(size_t(y) * size_t(w) + size_t(x)) * 3 + size_t(c)] = std::uint8_t(checker(x, y) + 5 * c);
+  const oris::viewer::QaBackdrop backdrop{w, h, rgb.data()};
+  const auto image = draw_qa(shot().truth_frame, f, w, h, {0, 0, w, h}, style, &backdrop);
+  // Away from the overlays every pixel is the footage's (texel centres on pixel centres), the mesh not drawn.
+  int checked = 0, same = 0;
+  for (int y = 1; y < h; y += 7)
+    for (int x = 1; x < w; x += 7) {
+      if (has_color_near(image, Eigen::Vector2d(x + 0.5, y + 0.5), 2, style.tracked_color) ||
+          has_color_near(image, Eigen::Vector2d(x + 0.5, y + 0.5), 2, style.solved_color) ||
+          has_color_near(image, Eigen::Vector2d(x + 0.5, y + 0.5), 2, style.curve_color) ||
+          has_color_near(image, Eigen::Vector2d(x + 0.5, y + 0.5), 2, style.error_line_color))
+        continue;
+      ++checked;
+      const auto p = image.pixel(x, y);
+      same += std::abs(int(p.r) - checker(x, y)) <= 1 && std::abs(int(p.b) - checker(x, y) - 10) <= 1;
+    }
+  EXPECT_GT(checked, 500);
+  EXPECT_GE(same, checked - checked / 50) << "of " << checked << " pixels";
+  // The overlays are still drawn over it.
+  for (const auto& m : f.markers) {
+    if (m.tracked) {
+      EXPECT_TRUE(has_color_near(image, m.tracked_px, 1, style.tracked_color)) << m.name;
+    }
+  }
+  const oris::viewer::QaBackdrop wrong{w / 2, h, rgb.data()};
+  static oris::render::OffscreenContext gl(64, 64);
+  gl.bind_framebuffer(64, 64);
+  CaptureQaView view;
+  EXPECT_THROW(view.draw(shot().truth_frame.data(), int(shot().truth_frame.size() / 3), shot().triangles.data(),
+                         int(shot().triangles.size() / 3), f, {0, 0, 64, 64}, style, &wrong),
+               std::invalid_argument);
+}
+
+TEST(FootageBackdrop, UndistortsTheFootageThroughTheCaptureCamerasLensAndAllowsDroppedFrames) {
+  const fs::path dir = oris::test::fresh_temp_dir("footage_backdrop");
+  Camera camera;
+  camera.name = "hmc_left";
+  camera.width = 320;
+  camera.height = 180;
+  camera.intrinsics = Intrinsics{150.0, 150.0, 161.0, 89.0};
+  camera.distortion = Distortion{{-0.2, 0.03, 0.001, -0.0005, 0.0}};
+  Pose pose = Pose::Zero();
+  pose.leftCols<3>().setIdentity();
+  camera.pose = pose;
+  camera.projection = compose_projection(*camera.intrinsics, pose);
+  // The sensor sees a bright 3 x 3 spot where the lens puts the ideal pixel (40.5, 30.5): near a corner, where
+  // the barrel pulls it about 10 px towards the centre.
+  const Eigen::Vector2d ideal(40.5, 30.5), sensor = distort_pixel(camera.lens(), ideal);
+  ASSERT_GT((sensor - ideal).norm(), 5.0);
+  cv::Mat footage(camera.height, camera.width, CV_8UC1, cv::Scalar(10));
+  cv::rectangle(footage, cv::Rect(int(sensor.x()) - 1, int(sensor.y()) - 1, 3, 3), cv::Scalar(250), cv::FILLED);
+  write_file_atomically((dir / "frame.0001.png").string(), encode_footage_png(footage));
+  oris::viewer::FootageBackdrop backdrop(camera, (dir / "frame.%04d.png").string(), 1);
+  const std::optional<oris::viewer::QaBackdrop> b = backdrop.frame(1);
+  ASSERT_TRUE(b);
+  ASSERT_EQ(b->width, 320);
+  ASSERT_EQ(b->height, 180);
+  double sum = 0.0;
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (int y = 0; y < b->height; ++y)
+    for (int x = 0; x < b->width; ++x) {
+      const double v = std::max(0, int(b->rgb[(size_t(y) * 320 + size_t(x)) * 3]) - 10);
+      sum += v;
+      centroid += v * Eigen::Vector2d(x + 0.5, y + 0.5);
+    }
+  ASSERT_GT(sum, 0.0);
+  centroid /= sum;
+  const Eigen::Vector2d spot_centre = Eigen::Vector2d(int(sensor.x()), int(sensor.y())) + Eigen::Vector2d(0.5, 0.5);
+  const Eigen::Vector2d expected = undistort_pixel(camera.lens(), spot_centre).value();
+  EXPECT_LT((centroid - expected).norm(), 0.35) << centroid.transpose() << " vs " << expected.transpose();
+  EXPECT_FALSE(backdrop.frame(2)) << "frame 2 is not on disk: a dropped frame";
+  write_file_atomically((dir / "frame.0003.png").string(), encode_footage_png(cv::Mat(90, 160, CV_8UC1, cv::Scalar(0))));
+  try {
+    (void)backdrop.frame(3);
+    ADD_FAILURE() << "a frame of another size";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("frame.0003.png"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CaptureQaView, RefusesATriangleOutsideTheMesh) {

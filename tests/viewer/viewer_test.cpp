@@ -378,6 +378,44 @@ TEST(Viewer, CaptureShowsTheSolverQaView) {
   EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;
 }
 
+TEST(Viewer, FootageBehindTheSolverQaView) {
+  const fs::path dir = test::fresh_temp_dir("viewer_footage");
+  const std::string rig = (dir / "procedural.glb").string(), desc = (dir / "procedural.rig.json").string();
+  ASSERT_EQ(test::run_oris({"rig", "procedural", "--out", rig}).exit_code, 0);
+  ASSERT_EQ(test::run_oris({"rig", "annotate", rig, "--preset", "procedural", "--out", desc}).exit_code, 0);
+  const std::string weights = write_text(dir / "w.csv", "frame,jawOpen,mouthSmile_L\n101,0.3,0.1\n102,0.6,0.2\n");
+  test::OrisRun r = test::run_oris({"synth", "--rig", desc, "--weights", weights, "--out", (dir / "cap").string(), "--footage",
+                                    "--calibration-poses", "1", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string capture = (dir / "cap" / "capture.json").string();
+  const std::string footage = "hmc_left=" + (dir / "cap" / "footage" / "hmc_left" / "frame.%05d.png").string();
+  const std::string with_footage = (dir / "footage.png").string(), without = (dir / "mesh.png").string();
+  r = run(viewer_exe(), {procedural_clip_glb(), "--capture", capture, "--rig", desc, "--footage", footage, "--frame", "102",
+                         "--screenshot", with_footage});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run(viewer_exe(), {procedural_clip_glb(), "--capture", capture, "--rig", desc, "--frame", "102", "--screenshot", without});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The QA half: the grey footage (r = g = b, lit skin) instead of the reddish shaded mesh (the panels' grey
+  // text is in both).
+  auto grey = [](const render::RgbaImage& img) {
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = img.width / 2; x < img.width; ++x) {
+        const render::Rgba8 p = img.pixel(x, y);
+        n += p.r > 60 && p.r == p.g && p.g == p.b;
+      }
+    return n;
+  };
+  EXPECT_GT(grey(render::read_png(with_footage)), grey(render::read_png(without)) + 2000);
+  // --footage needs --capture; a camera the capture lacks is named.
+  EXPECT_EQ(run(viewer_exe(), {procedural_clip_glb(), "--footage", footage, "--screenshot", (dir / "x.png").string()}).exit_code, 2);
+  r = run(viewer_exe(), {procedural_clip_glb(), "--capture", capture, "--rig", desc, "--footage", "hmc_top=" + footage.substr(9),
+                         "--screenshot", (dir / "y.png").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("hmc_top"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "y.png"));
+}
+
 // Xvfb on a display it picks itself (-displayfd), killed by its pid at the end.
 class Xvfb {
  public:
