@@ -21,17 +21,23 @@ struct ProceduralShot {
   std::filesystem::path dir, rig, capture;
 };
 
+// The procedural rig (DIR/procedural.glb) and its description (DIR/procedural.rig.json, returned), through `oris`.
+inline std::filesystem::path write_procedural_rig(const std::filesystem::path& dir) {
+  const auto glb = dir / "procedural.glb", desc = dir / "procedural.rig.json";
+  const auto rig = run_oris({"rig", "procedural", "--out", glb.string()});
+  EXPECT_EQ(rig.exit_code, 0) << rig.err;
+  const auto annotate = run_oris({"rig", "annotate", glb.string(), "--preset", "procedural", "--out", desc.string()});
+  EXPECT_EQ(annotate.exit_code, 0) << annotate.err;
+  return desc;
+}
+
 // The procedural rig and a `frames`-frame capture of the scripted performance from `first_frame`, in a
 // fresh temp folder named after `name`.
 inline ProceduralShot make_procedural_shot(const std::string& name, int frames, int first_frame, double fps) {
   ProceduralShot k;
   k.dir = fresh_temp_dir(name);
-  k.rig = k.dir / "procedural.rig.json";
-  const auto glb = k.dir / "procedural.glb", script = k.dir / "script.csv", cap = k.dir / "capture";
-  const auto rig = run_oris({"rig", "procedural", "--out", glb.string()});
-  EXPECT_EQ(rig.exit_code, 0) << rig.err;
-  const auto annotate = run_oris({"rig", "annotate", glb.string(), "--preset", "procedural", "--out", k.rig.string()});
-  EXPECT_EQ(annotate.exit_code, 0) << annotate.err;
+  k.rig = write_procedural_rig(k.dir);
+  const auto script = k.dir / "script.csv", cap = k.dir / "capture";
   const auto scripted = run_oris({"synth", "script", "--frames", std::to_string(frames), "--first-frame",
                                   std::to_string(first_frame), "--out", script.string()});
   EXPECT_EQ(scripted.exit_code, 0) << scripted.err;

@@ -5,6 +5,7 @@
 #include "oris/importer/formats/capture_io.h"
 #include "oris/importer/formats/point_cache_io.h"
 #include "oris/importer/formats/weights_csv_io.h"
+#include "procedural_shot.h"
 #include "run_oris.h"
 
 using namespace oris::importer;
@@ -24,11 +25,8 @@ const SynthInputs& inputs() {
   static const SynthInputs in = [] {
     SynthInputs s;
     s.dir = oris::test::fresh_temp_dir("synth_cli");
-    s.rig = s.dir / "procedural.rig.json";
+    s.rig = oris::test::write_procedural_rig(s.dir);
     s.weights = s.dir / "w.csv";
-    EXPECT_EQ(run_oris({"rig", "procedural", "--out", (s.dir / "procedural.glb").string()}).exit_code, 0);
-    EXPECT_EQ(run_oris({"rig", "annotate", (s.dir / "procedural.glb").string(), "--preset", "procedural", "--out",
-                        s.rig.string()}).exit_code, 0);
     const auto script = run_oris({"synth", "script", "--out", (s.dir / "script.csv").string()});
     EXPECT_EQ(script.exit_code, 0) << script.err;
     // Frames 140..145 (the mouth opening wide) renumbered from 1001, plus a column no rig shape has.

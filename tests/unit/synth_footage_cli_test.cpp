@@ -14,6 +14,7 @@
 #include "oris/importer/formats/registration_io.h"
 #include "oris/importer/formats/weights_csv_io.h"
 #include "procedural_setup.h"
+#include "procedural_shot.h"
 #include "run_oris.h"
 
 using namespace oris::importer;
@@ -42,14 +43,10 @@ const FootageShot& shot() {
   static const FootageShot shot = [] {
     FootageShot s;
     s.dir = oris::test::fresh_temp_dir("synth_footage_cli");
-    s.rig = s.dir / "procedural.rig.json";
+    s.rig = oris::test::write_procedural_rig(s.dir);
     s.weights = s.dir / "w.csv";
     s.cameras = s.dir / "small.cameras.json";
     s.out = s.dir / "shot";
-    EXPECT_EQ(run_oris({"rig", "procedural", "--out", (s.dir / "procedural.glb").string()}).exit_code, 0);
-    EXPECT_EQ(run_oris({"rig", "annotate", (s.dir / "procedural.glb").string(), "--preset", "procedural", "--out", s.rig.string()})
-                  .exit_code,
-              0);
     EXPECT_EQ(run_oris({"synth", "script", "--out", (s.dir / "script.csv").string()}).exit_code, 0);
     const WeightsTable t = read_weights_csv((s.dir / "script.csv").string());
     WeightsTable slice;

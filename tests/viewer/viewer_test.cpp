@@ -33,6 +33,7 @@
 #include "oris/loader/load_clip.h"
 #include "oris/render/png.h"
 #include "procedural_runtime_clip.h"
+#include "procedural_shot.h"
 #include "run_oris.h"
 #include "temp_dir.h"
 #include "test_data.h"
@@ -347,9 +348,7 @@ TEST(Viewer, OpenLoadsAClipAsTheCommandLineDoes) {
 // procedural rig (whose neutral, in metres, is the clip's actor) over four of the clip's frames.
 TEST(Viewer, CaptureShowsTheSolverQaView) {
   const fs::path dir = test::fresh_temp_dir("viewer_qa");
-  const std::string rig = (dir / "procedural.glb").string(), desc = (dir / "procedural.rig.json").string();
-  ASSERT_EQ(test::run_oris({"rig", "procedural", "--out", rig}).exit_code, 0);
-  ASSERT_EQ(test::run_oris({"rig", "annotate", rig, "--preset", "procedural", "--out", desc}).exit_code, 0);
+  const std::string desc = test::write_procedural_rig(dir).string();
   const std::string weights = write_text(dir / "w.csv", "frame,jawOpen,mouthSmile_L\n100,0,0\n101,0.3,0.1\n102,0.6,0.2\n103,0.8,0.3\n");
   test::OrisRun r = test::run_oris({"synth", "--rig", desc, "--weights", weights, "--out", (dir / "cap").string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -380,9 +379,7 @@ TEST(Viewer, CaptureShowsTheSolverQaView) {
 
 TEST(Viewer, FootageBehindTheSolverQaView) {
   const fs::path dir = test::fresh_temp_dir("viewer_footage");
-  const std::string rig = (dir / "procedural.glb").string(), desc = (dir / "procedural.rig.json").string();
-  ASSERT_EQ(test::run_oris({"rig", "procedural", "--out", rig}).exit_code, 0);
-  ASSERT_EQ(test::run_oris({"rig", "annotate", rig, "--preset", "procedural", "--out", desc}).exit_code, 0);
+  const std::string desc = test::write_procedural_rig(dir).string();
   const std::string weights = write_text(dir / "w.csv", "frame,jawOpen,mouthSmile_L\n101,0.3,0.1\n102,0.6,0.2\n");
   test::OrisRun r = test::run_oris({"synth", "--rig", desc, "--weights", weights, "--out", (dir / "cap").string(), "--footage",
                                     "--calibration-poses", "1", "--quiet"});

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "oris/render/camera.h"
+#include "oris/render/gl_buffers.h"
 #include "oris/render/gl_program.h"
 #include "oris/render/shaded_style.h"
 #include "oris/render/render_error.h"
@@ -28,26 +29,6 @@ void check_gl(const char* step) { render::check_gl_error("GPU morph", step); }
 // A program of a vertex shader (and a fragment shader, or nullptr with one transform-feedback varying).
 GLuint link_program(const char* vertex, const char* fragment, const char* feedback_varying, const char* name) {
   return link_gl_program(vertex, fragment, feedback_varying, "GPU morph", name);
-}
-
-// A buffer of `bytes` (at least 16, so empty data still makes a valid texture) holding `data`.
-GLuint make_buffer(GLenum target, size_t bytes, const void* data, GLenum usage) {
-  GLuint b = 0;
-  glGenBuffers(1, &b);
-  glBindBuffer(target, b);
-  glBufferData(target, GLsizeiptr(std::max<size_t>(bytes, 16)), nullptr, usage);
-  if (data && bytes) glBufferSubData(target, 0, GLsizeiptr(bytes), data);
-  glBindBuffer(target, 0);
-  return b;
-}
-
-GLuint make_buffer_texture(GLuint buffer, GLenum format) {
-  GLuint t = 0;
-  glGenTextures(1, &t);
-  glBindTexture(GL_TEXTURE_BUFFER, t);
-  glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
-  glBindTexture(GL_TEXTURE_BUFFER, 0);
-  return t;
 }
 
 void bind_texture_unit(GLuint program, const char* sampler, int unit, GLuint texture) {
@@ -130,24 +111,24 @@ GpuMorphPipeline::GpuMorphPipeline(const runtime::ClipNode& node) : state_(std::
     s.draw_program = link_program(runtime::kGpuMorphDrawVertexShader, runtime::kGpuMorphDrawFragmentShader, nullptr,
                                   "draw");
 
-    s.neutral = make_buffer(GL_ARRAY_BUFFER, l.neutral.size() * 4, l.neutral.data(), GL_STATIC_DRAW);
-    s.slots = make_buffer(GL_ARRAY_BUFFER, l.corrective_slots.size() * 4, l.corrective_slots.data(), GL_STATIC_DRAW);
-    s.deltas = make_buffer(GL_TEXTURE_BUFFER, l.deltas.size() * 4, l.deltas.data(), GL_STATIC_DRAW);
-    s.ring_ranges = make_buffer(GL_ARRAY_BUFFER, l.ring_ranges.size() * 4, l.ring_ranges.data(), GL_STATIC_DRAW);
+    s.neutral = make_gl_buffer(GL_ARRAY_BUFFER, l.neutral.size() * 4, l.neutral.data(), GL_STATIC_DRAW);
+    s.slots = make_gl_buffer(GL_ARRAY_BUFFER, l.corrective_slots.size() * 4, l.corrective_slots.data(), GL_STATIC_DRAW);
+    s.deltas = make_gl_buffer(GL_TEXTURE_BUFFER, l.deltas.size() * 4, l.deltas.data(), GL_STATIC_DRAW);
+    s.ring_ranges = make_gl_buffer(GL_ARRAY_BUFFER, l.ring_ranges.size() * 4, l.ring_ranges.data(), GL_STATIC_DRAW);
     s.ring_triangles =
-        make_buffer(GL_TEXTURE_BUFFER, l.ring_triangles.size() * 4, l.ring_triangles.data(), GL_STATIC_DRAW);
-    s.triangles = make_buffer(GL_TEXTURE_BUFFER, l.triangles.size() * 4, l.triangles.data(), GL_STATIC_DRAW);
-    s.active = make_buffer(GL_TEXTURE_BUFFER, l.target_count * sizeof(runtime::GpuActiveTarget), nullptr,
+        make_gl_buffer(GL_TEXTURE_BUFFER, l.ring_triangles.size() * 4, l.ring_triangles.data(), GL_STATIC_DRAW);
+    s.triangles = make_gl_buffer(GL_TEXTURE_BUFFER, l.triangles.size() * 4, l.triangles.data(), GL_STATIC_DRAW);
+    s.active = make_gl_buffer(GL_TEXTURE_BUFFER, l.target_count * sizeof(runtime::GpuActiveTarget), nullptr,
                            GL_STREAM_DRAW);
-    s.corrective = make_buffer(GL_TEXTURE_BUFFER, l.corrective_vertex_count * 12, nullptr, GL_STREAM_DRAW);
-    s.positions = make_buffer(GL_ARRAY_BUFFER, nv * 12, nullptr, GL_DYNAMIC_COPY);
-    s.normals = make_buffer(GL_ARRAY_BUFFER, nv * 12, nullptr, GL_DYNAMIC_COPY);
-    s.deltas_tex = make_buffer_texture(s.deltas, GL_R32F);
-    s.ring_triangles_tex = make_buffer_texture(s.ring_triangles, GL_R32I);
-    s.triangles_tex = make_buffer_texture(s.triangles, GL_R32UI);
-    s.active_tex = make_buffer_texture(s.active, GL_RG32UI);
-    s.corrective_tex = make_buffer_texture(s.corrective, GL_R32F);
-    s.positions_tex = make_buffer_texture(s.positions, GL_R32F);
+    s.corrective = make_gl_buffer(GL_TEXTURE_BUFFER, l.corrective_vertex_count * 12, nullptr, GL_STREAM_DRAW);
+    s.positions = make_gl_buffer(GL_ARRAY_BUFFER, nv * 12, nullptr, GL_DYNAMIC_COPY);
+    s.normals = make_gl_buffer(GL_ARRAY_BUFFER, nv * 12, nullptr, GL_DYNAMIC_COPY);
+    s.deltas_tex = make_gl_buffer_texture(s.deltas, GL_R32F);
+    s.ring_triangles_tex = make_gl_buffer_texture(s.ring_triangles, GL_R32I);
+    s.triangles_tex = make_gl_buffer_texture(s.triangles, GL_R32UI);
+    s.active_tex = make_gl_buffer_texture(s.active, GL_RG32UI);
+    s.corrective_tex = make_gl_buffer_texture(s.corrective, GL_R32F);
+    s.positions_tex = make_gl_buffer_texture(s.positions, GL_R32F);
 
     glGenVertexArrays(1, &s.morph_vao);
     glBindVertexArray(s.morph_vao);

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "oris/render/gl_buffers.h"
 #include "oris/render/gl_program.h"
 #include "oris/render/mesh_normals.h"
 
@@ -153,7 +154,7 @@ std::vector<std::array<int, kSpotsPerTriangle>> spots_of_triangles(const Footage
     for (size_t k = 0; k < s.spots.size(); ++k) {
       const PaintSpot& p = s.spots[k];
       const double d = (p.centre - centroid).norm();
-      if (d < reach + p.radius * (1.0 + p.softness) + 1e-9) near.emplace_back(d, int(k));
+      if (d < reach + p.radius * (1.25 + p.softness)) near.emplace_back(d, int(k));  // the edge antialiasing too
     }
     std::sort(near.begin(), near.end());
     for (size_t k = 0; k < near.size() && k < kSpotsPerTriangle; ++k) out[size_t(t)][k] = near[k].second;
@@ -173,24 +174,6 @@ std::vector<std::uint8_t> noise_volume(std::uint32_t seed) {
     b = std::uint8_t((z ^ (z >> 31)) >> 56);
   }
   return v;
-}
-
-GLuint make_buffer(GLenum target, size_t bytes, const void* data, GLenum usage) {
-  GLuint b = 0;
-  glGenBuffers(1, &b);
-  glBindBuffer(target, b);
-  glBufferData(target, GLsizeiptr(std::max<size_t>(bytes, 16)), nullptr, usage);
-  if (data && bytes) glBufferSubData(target, 0, GLsizeiptr(bytes), data);
-  return b;
-}
-
-GLuint make_buffer_texture(GLuint buffer, GLenum format) {
-  GLuint t = 0;
-  glGenTextures(1, &t);
-  glBindTexture(GL_TEXTURE_BUFFER, t);
-  glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
-  glBindTexture(GL_TEXTURE_BUFFER, 0);
-  return t;
 }
 
 }  // namespace
@@ -258,25 +241,28 @@ FootageRenderer::FootageRenderer(OffscreenContext& gl, const FootageSurface& sur
   s.program = link_gl_program(kVertexShader, kFragmentShader, nullptr, "footage render", "footage");
   glGenVertexArrays(1, &s.vao);
   glBindVertexArray(s.vao);
-  s.position_buffer = make_buffer(GL_ARRAY_BUFFER, size_t(nv) * 12, nullptr, GL_STREAM_DRAW);
+  s.position_buffer = make_gl_buffer(GL_ARRAY_BUFFER, size_t(nv) * 12, nullptr, GL_STREAM_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, s.position_buffer);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 12, nullptr);
-  s.normal_buffer = make_buffer(GL_ARRAY_BUFFER, size_t(nv) * 12, nullptr, GL_STREAM_DRAW);
+  s.normal_buffer = make_gl_buffer(GL_ARRAY_BUFFER, size_t(nv) * 12, nullptr, GL_STREAM_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, s.normal_buffer);
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 12, nullptr);
-  s.neutral_buffer = make_buffer(GL_ARRAY_BUFFER, neutral.size() * 4, neutral.data(), GL_STATIC_DRAW);
+  s.neutral_buffer = make_gl_buffer(GL_ARRAY_BUFFER, neutral.size() * 4, neutral.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, s.neutral_buffer);
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 12, nullptr);
   const Eigen::Matrix<std::uint32_t, Eigen::Dynamic, 3, Eigen::RowMajor> indices = surface.triangles.cast<std::uint32_t>();
-  s.index_buffer = make_buffer(GL_ELEMENT_ARRAY_BUFFER, size_t(nt) * 12, indices.data(), GL_STATIC_DRAW);
+  s.index_buffer = make_gl_buffer(GL_ELEMENT_ARRAY_BUFFER, size_t(nt) * 12, indices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.index_buffer);  // recorded in the vertex array
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
-  s.triangle_buffer = make_buffer(GL_TEXTURE_BUFFER, table.size() * 4, table.data(), GL_STATIC_DRAW);
-  s.triangle_texture = make_buffer_texture(s.triangle_buffer, GL_RGBA32I);
-  s.spot_buffer = make_buffer(GL_TEXTURE_BUFFER, spot_table.size() * 4, spot_table.data(), GL_STATIC_DRAW);
-  s.spot_texture = make_buffer_texture(s.spot_buffer, GL_RGBA32F);
-  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+  s.triangle_buffer = make_gl_buffer(GL_TEXTURE_BUFFER, table.size() * 4, table.data(), GL_STATIC_DRAW);
+  s.triangle_texture = make_gl_buffer_texture(s.triangle_buffer, GL_RGBA32I);
+  s.spot_buffer = make_gl_buffer(GL_TEXTURE_BUFFER, spot_table.size() * 4, spot_table.data(), GL_STATIC_DRAW);
+  s.spot_texture = make_gl_buffer_texture(s.spot_buffer, GL_RGBA32F);
   const std::vector<std::uint8_t> volume = noise_volume(surface.seed);
   glGenTextures(1, &s.noise_texture);
   glBindTexture(GL_TEXTURE_3D, s.noise_texture);
