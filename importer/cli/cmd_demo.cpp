@@ -266,9 +266,8 @@ void print_demo_contents(const DemoPaths& p, int viewer) {
   std::printf("  %-34s every creature frame, baked by the runtime\n", "creature-baked.pc2");
   std::printf("  %-34s actor and creature at frames 36 and 66, front and mouth\n", "{actor,creature}-{36,66}-*.png");
   std::printf("  %-34s animator overrides, and frame 66 rendered with them\n", "overrides.json, actor-66-overrides.png");
-  std::printf("  %-34s six frames as each helmet camera films them (PNG, 1920x1080 grey), what a perfect tracker\n"
-              "  %-34s returns from them, the true lenses\n",
-              "helmet/footage/<camera>/", "helmet/truth_tracks.json, truth.cameras.json");
+  std::printf("  %-34s six frames as each helmet camera films them (PNG, 1920x1080 grey)\n", "helmet/footage/<camera>/");
+  std::printf("  %-34s what a perfect tracker returns from them; the true lenses\n", "helmet/truth_tracks.json, truth.cameras.json");
   std::printf("  %-34s the helmet's calibration sequence (chessboard, both cameras, the same lenses)\n", "helmet/calibration");
   std::printf("  %-34s the calibrated helmet, its report, and its error against the truth\n",
               "helmet.cameras.json, calibration-*.json");
