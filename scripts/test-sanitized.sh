@@ -8,4 +8,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset debug -DORIS_WERROR=ON
 cmake --build --preset debug -j"$(nproc)"
+bash scripts/seed-test-costs.sh debug
 ctest --preset debug -j"$(nproc)"

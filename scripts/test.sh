@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake --preset ci
 cmake --build --preset ci -j"$(nproc)"
+bash scripts/seed-test-costs.sh ci
 ctest --preset ci -j"$(nproc)"
 if [ "${ORIS_SANITIZED_PASS:-1}" != "0" ]; then
   bash scripts/test-sanitized.sh

@@ -108,16 +108,16 @@ struct DemoPaths {
   const std::string calibration_error = (out / "calibration-vs-truth.json").string();
 };
 
-// Six frames of the performance as the helmet films them (a smile, a blink), with the helmet's calibration
+// Three frames of the performance as the helmet films them (a smile, a blink), with the helmet's calibration
 // sequence through the same wide HMC lenses; the helmet calibrated, against its truth.
 int calibrate_demo_helmet(const DemoPaths& p) {
   const WeightsTable performance = read_weights_csv(p.performance);
   WeightsTable slice = performance;
-  constexpr int kFirst = 37, kCount = 6;  // a smile and the blink at row 40
+  constexpr int kFirst = 38, kCount = 3;  // a smile and the blink at row 40
   slice.frames.assign(performance.frames.begin() + kFirst, performance.frames.begin() + kFirst + kCount);
   slice.values = performance.values.middleRows(kFirst, kCount);
   write_weights_csv(slice, p.footage_performance);
-  if (int rc = run_step("film six frames with the helmet cameras (skin, painted dots, eyes, wide lenses, sensor noise) "
+  if (int rc = run_step("film three frames with the helmet cameras (skin, painted dots, eyes, wide lenses, sensor noise) "
                         "and the helmet's calibration sequence: a chessboard at 30 poses through the same lenses",
                         run_synth, {"synth", "--rig", p.rig, "--weights", p.footage_performance, "--out", p.helmet_shot,
                                     "--footage", "--calibration-poses", "30"}))
@@ -266,7 +266,7 @@ void print_demo_contents(const DemoPaths& p, int viewer) {
   std::printf("  %-34s every creature frame, baked by the runtime\n", "creature-baked.pc2");
   std::printf("  %-34s actor and creature at frames 36 and 66, front and mouth\n", "{actor,creature}-{36,66}-*.png");
   std::printf("  %-34s animator overrides, and frame 66 rendered with them\n", "overrides.json, actor-66-overrides.png");
-  std::printf("  %-34s six frames as each helmet camera films them (PNG, 1920x1080 grey)\n", "helmet/footage/<camera>/");
+  std::printf("  %-34s three frames as each helmet camera films them (PNG, 1920x1080 grey)\n", "helmet/footage/<camera>/");
   std::printf("  %-34s what a perfect tracker returns from them; the true lenses\n", "helmet/truth_tracks.json, truth.cameras.json");
   std::printf("  %-34s the helmet's calibration sequence (chessboard, both cameras, the same lenses)\n", "helmet/calibration");
   std::printf("  %-34s the calibrated helmet, its report, and its error against the truth\n",

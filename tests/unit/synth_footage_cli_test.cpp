@@ -1,4 +1,5 @@
-// `oris synth --footage` end to end on the procedural rig at 960x540 (CI's short footage + calibration run):
+// `oris synth --footage` end to end on the procedural rig at 960x540 and 480x270 (CI's short footage +
+// calibration run):
 // the footage as PNG sequences and FFV1 videos that FootageReader reads back identically, the truth a perfect
 // tracker returns, the true lenses and registration, a calibration sequence that `oris calibrate` calibrates
 // to the truth's focal lengths; byte-identical for any thread count; the flags' errors.
@@ -6,6 +7,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <tuple>
 
 #include "oris/importer/core/input_error.h"
 #include "oris/importer/footage/footage_image.h"
@@ -25,28 +27,23 @@ namespace fs = std::filesystem;
 using oris::test::run_oris;
 using oris::test::slurp;
 
-constexpr int kFrames = 4, kFirst = 1001, kPoses = 30;
+constexpr int kFrames = 3, kFirst = 1001, kPoses = 30;
 
-struct FootageShot {
-  fs::path dir, rig, weights, cameras, out;
-  oris::test::OrisRun run;
+struct FootageInputs {
+  fs::path dir, rig, weights, cameras, small_cameras;
 };
 
-std::vector<std::string> synth_args(const FootageShot& s, const fs::path& out, const std::string& threads) {
-  return {"synth", "--rig", s.rig.string(), "--weights", s.weights.string(), "--cameras", s.cameras.string(), "--out",
-          out.string(), "--footage", "--video", "--calibration-poses", std::to_string(kPoses), "--threads", threads, "--quiet"};
-}
-
-// The procedural rig, frames 140..143 of the scripted performance (the mouth opening), the default helmet at
-// 960x540, through `oris synth --footage --video` on two threads.
-const FootageShot& shot() {
-  static const FootageShot shot = [] {
-    FootageShot s;
+// The procedural rig, frames 140..142 of the scripted performance (the mouth opening), and its default helmet
+// at 960x540 (cameras) and 480x270 (small_cameras). Each test renders what it needs (ctest runs every test in
+// a process of its own, so a shared render would be made once per test anyway).
+const FootageInputs& inputs() {
+  static const FootageInputs in = [] {
+    FootageInputs s;
     s.dir = oris::test::fresh_temp_dir("synth_footage_cli");
     s.rig = oris::test::write_procedural_rig(s.dir);
     s.weights = s.dir / "w.csv";
-    s.cameras = s.dir / "small.cameras.json";
-    s.out = s.dir / "shot";
+    s.cameras = s.dir / "helmet.cameras.json";
+    s.small_cameras = s.dir / "small.cameras.json";
     EXPECT_EQ(run_oris({"synth", "script", "--out", (s.dir / "script.csv").string()}).exit_code, 0);
     const WeightsTable t = read_weights_csv((s.dir / "script.csv").string());
     WeightsTable slice;
@@ -54,16 +51,26 @@ const FootageShot& shot() {
     slice.values = t.values.middleRows(140, kFrames);
     for (int i = 0; i < kFrames; ++i) slice.frames.push_back(kFirst + i);
     write_weights_csv(slice, s.weights.string());
-    std::vector<Camera> cameras = oris::test::procedural_setup().cameras;
-    for (Camera& c : cameras) {
-      c.width = 960;
-      c.height = 540;
+    for (const auto& [path, width, height] : {std::tuple{s.cameras, 960, 540}, std::tuple{s.small_cameras, 480, 270}}) {
+      std::vector<Camera> cameras = oris::test::procedural_setup().cameras;
+      for (Camera& c : cameras) {
+        c.width = width;
+        c.height = height;
+      }
+      write_cameras(cameras, path.string());
     }
-    write_cameras(cameras, s.cameras.string());
-    s.run = run_oris(synth_args(s, s.out, "2"));
     return s;
   }();
-  return shot;
+  return in;
+}
+
+oris::test::OrisRun synth(const fs::path& out, const fs::path& cameras, int poses, const std::string& threads,
+                          std::vector<std::string> more = {}) {
+  std::vector<std::string> args = {"synth", "--rig", inputs().rig.string(), "--weights", inputs().weights.string(), "--cameras",
+                                   cameras.string(), "--out", out.string(), "--footage", "--calibration-poses",
+                                   std::to_string(poses), "--threads", threads, "--quiet"};
+  args.insert(args.end(), more.begin(), more.end());
+  return run_oris(args);
 }
 
 std::string frame_file(const fs::path& out, const std::string& camera, int frame) {
@@ -72,9 +79,12 @@ std::string frame_file(const fs::path& out, const std::string& camera, int frame
   return (out / "footage" / camera / name).string();
 }
 
-TEST(SynthFootageCli, WritesFootageVideosTruthAndACalibrationSequence) {
-  const FootageShot& s = shot();
-  ASSERT_EQ(s.run.exit_code, 0) << s.run.err;
+TEST(SynthFootageCli, WritesFootageVideosTruthAndACalibrationSequenceThatCalibrates) {
+  struct {
+    fs::path dir, out;
+  } s{inputs().dir, inputs().dir / "shot"};
+  const auto run = synth(s.out, inputs().cameras, kPoses, "2", {"--video"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
   const CamerasFile truth = read_cameras_file((s.out / "truth.cameras.json").string());
   ASSERT_EQ(truth.cameras.size(), 2u);
   EXPECT_EQ(truth.space, "rig");
@@ -127,19 +137,15 @@ TEST(SynthFootageCli, WritesFootageVideosTruthAndACalibrationSequence) {
     EXPECT_LT((capture.cameras[c].projection - truth.cameras[c].projection).norm(), 1e-6 * truth.cameras[c].projection.norm());
   const Registration registration = read_registration((s.out / "truth.registration.json").string());
   EXPECT_NEAR(registration.scale, oris::test::procedural_setup().desc.unit_m / 0.001, 1e-9);
-}
 
-TEST(SynthFootageCli, CalibratesItsOwnCalibrationSequenceToTheTrueFocalLengths) {
-  const FootageShot& s = shot();
-  ASSERT_EQ(s.run.exit_code, 0) << s.run.err;
+  // `oris calibrate` of its own calibration sequence recovers the true lenses.
   const fs::path helmet = s.dir / "helmet.cameras.json";
-  const auto run = run_oris({"calibrate", "--board", (s.out / "calibration/board.board.json").string(), "--camera",
+  const auto calibrate = run_oris({"calibrate", "--board", (s.out / "calibration/board.board.json").string(), "--camera",
                              "hmc_left=" + (s.out / "calibration/hmc_left/calib.%04d.png").string(), "--camera",
                              "hmc_right=" + (s.out / "calibration/hmc_right/calib.%04d.png").string(), "--out",
                              helmet.string(), "--threads", "2", "--quiet"});
-  ASSERT_EQ(run.exit_code, 0) << run.err;
+  ASSERT_EQ(calibrate.exit_code, 0) << calibrate.err;
   const CamerasFile calibrated = read_cameras_file(helmet.string());
-  const CamerasFile truth = read_cameras_file((s.out / "truth.cameras.json").string());
   for (size_t c = 0; c < 2; ++c) {
     EXPECT_NEAR(calibrated.cameras[c].intrinsics->fx / truth.cameras[c].intrinsics->fx, 1.0, 0.005) << truth.cameras[c].name;
     EXPECT_NEAR(calibrated.cameras[c].distortion->k[0], truth.cameras[c].distortion->k[0], 0.03) << truth.cameras[c].name;
@@ -147,24 +153,22 @@ TEST(SynthFootageCli, CalibratesItsOwnCalibrationSequenceToTheTrueFocalLengths) 
 }
 
 TEST(SynthFootageCli, ByteIdenticalFootageForAnyThreadCount) {
-  const FootageShot& s = shot();
-  ASSERT_EQ(s.run.exit_code, 0) << s.run.err;
-  const fs::path one = s.dir / "one-thread";
-  const auto run = run_oris(synth_args(s, one, "1"));
-  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const fs::path one = inputs().dir / "one-thread", two = inputs().dir / "two-threads";
+  const auto run_one = synth(one, inputs().small_cameras, 3, "1");
+  ASSERT_EQ(run_one.exit_code, 0) << run_one.err;
+  const auto run_two = synth(two, inputs().small_cameras, 3, "2");
+  ASSERT_EQ(run_two.exit_code, 0) << run_two.err;
   for (const char* camera : {"hmc_left", "hmc_right"})
     for (int f = kFirst; f < kFirst + kFrames; ++f)
-      EXPECT_EQ(slurp(frame_file(one, camera, f)), slurp(frame_file(s.out, camera, f))) << camera << " frame " << f;
+      EXPECT_EQ(slurp(frame_file(one, camera, f)), slurp(frame_file(two, camera, f))) << camera << " frame " << f;
   for (const char* file : {"truth_tracks.json", "capture.json", "truth.cameras.json", "calibration/hmc_right/calib.0003.png"})
-    EXPECT_EQ(slurp(one / file), slurp(s.out / file)) << file;
+    EXPECT_EQ(slurp(one / file), slurp(two / file)) << file;
 }
 
 TEST(SynthFootageCli, ColourOnRequestAndFlagErrors) {
-  const FootageShot& s = shot();
+  const FootageInputs& s = inputs();
   const fs::path rgb = s.dir / "rgb";
-  std::vector<std::string> args = synth_args(s, rgb, "2");
-  args.push_back("--rgb");
-  const auto run = run_oris(args);
+  const auto run = synth(rgb, s.small_cameras, 1, "2", {"--rgb"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(read_footage_image(frame_file(rgb, "hmc_left", kFirst)).type(), CV_8UC3);
 

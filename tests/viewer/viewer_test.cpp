@@ -33,7 +33,9 @@
 #include "oris/loader/load_clip.h"
 #include "oris/render/png.h"
 #include "procedural_runtime_clip.h"
+#include "procedural_setup.h"
 #include "procedural_shot.h"
+#include "oris/importer/formats/capture_io.h"
 #include "run_oris.h"
 #include "temp_dir.h"
 #include "test_data.h"
@@ -381,8 +383,14 @@ TEST(Viewer, FootageBehindTheSolverQaView) {
   const fs::path dir = test::fresh_temp_dir("viewer_footage");
   const std::string desc = test::write_procedural_rig(dir).string();
   const std::string weights = write_text(dir / "w.csv", "frame,jawOpen,mouthSmile_L\n101,0.3,0.1\n102,0.6,0.2\n");
-  test::OrisRun r = test::run_oris({"synth", "--rig", desc, "--weights", weights, "--out", (dir / "cap").string(), "--footage",
-                                    "--calibration-poses", "1", "--quiet"});
+  std::vector<Camera> cameras = test::procedural_setup().cameras;  // the default helmet at 640x360
+  for (Camera& c : cameras) {
+    c.width = 640;
+    c.height = 360;
+  }
+  write_cameras(cameras, (dir / "small.cameras.json").string());
+  test::OrisRun r = test::run_oris({"synth", "--rig", desc, "--weights", weights, "--cameras", (dir / "small.cameras.json").string(),
+                                    "--out", (dir / "cap").string(), "--footage", "--calibration-poses", "1", "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string capture = (dir / "cap" / "capture.json").string();
   const std::string footage = "hmc_left=" + (dir / "cap" / "footage" / "hmc_left" / "frame.%05d.png").string();
