@@ -19,10 +19,6 @@ namespace oris::cli {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-}  // namespace
-
 FootageOutput write_footage(CommandFiles& files, const synth::FootageScene& shot, const Eigen::MatrixXd& weights,
                             const std::vector<int>& frame_numbers, double fps, const synth::FootageOptions& options,
                             std::uint64_t seed, const std::string& out, bool video, int threads, bool quiet) {

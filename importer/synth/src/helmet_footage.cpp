@@ -32,7 +32,7 @@ Camera lensed(const Camera& c) {
   return out;
 }
 
-FootageCamera footage_camera(const Camera& source, const Vertices& neutral, double cm) {
+FootageCamera footage_camera(const Camera& source, const Vertices& neutral) {
   FootageCamera fc;
   fc.camera = lensed(source);
   const Camera& c = fc.camera;
@@ -78,16 +78,17 @@ FootageCamera footage_camera(const Camera& source, const Vertices& neutral, doub
     }
   }
   cv::convertMaps(map, cv::noArray(), fc.map_fixed, fc.map_fraction, CV_16SC2);
-  // The lamp beside this camera: above it, on the helmet; brightness 1 at the camera's distance to the face.
-  const Eigen::Vector3d centre = camera_centre(c.projection);
-  const Eigen::Matrix3d R = c.pose->leftCols<3>();
-  const Eigen::Vector3d up = -R.row(1).transpose();
+  return fc;
+}
+
+// The lamp beside camera `c`: above it, on the helmet; brightness 1 at the camera's distance to the face.
+render::FootageLight helmet_lamp(const Camera& c, double cm) {
+  const Eigen::Vector3d up = -c.pose->leftCols<3>().row(1).transpose();
   render::FootageLight lamp;
-  lamp.position = centre + kLampAboveCm * cm * up;
+  lamp.position = camera_centre(c.projection) + kLampAboveCm * cm * up;
   lamp.reference = kHelmetDistanceCm * cm;
   lamp.intensity = 0.75;
-  fc.lights.push_back(lamp);
-  return fc;
+  return lamp;
 }
 
 }  // namespace
@@ -97,12 +98,10 @@ FootageScene make_footage_scene(const SynthScene& scene, std::uint64_t seed) {
   shot.scene = &scene;
   shot.stipple = paint_stipple(scene, seed);
   shot.surface = footage_surface(scene, shot.stipple, seed);
-  for (const SynthCamera& sc : scene.cameras) shot.cameras.push_back(footage_camera(sc.camera, scene.rig->neutral, scene.cm));
-  // Every lamp lights every camera's picture (both are on the helmet).
-  std::vector<render::FootageLight> lamps;
-  for (const FootageCamera& c : shot.cameras) lamps.insert(lamps.end(), c.lights.begin(), c.lights.end());
-  if (lamps.size() > 4) lamps.resize(4);
-  for (FootageCamera& c : shot.cameras) c.lights = lamps;
+  for (const SynthCamera& sc : scene.cameras) {
+    shot.cameras.push_back(footage_camera(sc.camera, scene.rig->neutral));
+    if (shot.lamps.size() < 4) shot.lamps.push_back(helmet_lamp(shot.cameras.back().camera, scene.cm));  // the renderer's limit
+  }
   return shot;
 }
 
@@ -128,7 +127,7 @@ std::vector<cv::Mat> render_footage_frame(const FootageScene& shot, const Vertic
       const render::PinholeCamera framed = pinhole_of(fc.camera, mesh);
       pin.near_depth = framed.near_depth;
       pin.far_depth = framed.far_depth;
-      render::RgbaImage rgba = thread.renderer->render(mesh, pin, fc.lights);
+      render::RgbaImage rgba = thread.renderer->render(mesh, pin, shot.lamps);
       const cv::Mat wrapped(rgba.height, rgba.width, CV_8UC4, rgba.pixels.data());
       cv::Mat converted;
       cv::cvtColor(wrapped, converted, options.rgb ? cv::COLOR_RGBA2BGR : cv::COLOR_RGBA2GRAY);

@@ -37,7 +37,6 @@ struct FootageCamera {
   importer::Camera camera;      // with intrinsics and distortion (none: a pinhole from its projection)
   render::PinholeCamera pinhole;  // same centre and axes, the lens's focal length, wide enough for the sensor
   cv::Mat map_fixed, map_fraction;  // cv::remap's fixed-point map: sensor pixel -> pinhole pixel
-  std::vector<render::FootageLight> lights;
 };
 
 struct FootageScene {
@@ -45,6 +44,7 @@ struct FootageScene {
   render::FootageSurface surface;
   Stipple stipple;
   std::vector<FootageCamera> cameras;  // scene->cameras' order
+  std::vector<render::FootageLight> lamps;  // one beside each camera (the first four), lighting every camera's picture
 };
 
 // The shot's footage set-up for `scene` (whose cameras carry their lenses): paint, materials, pinholes,
