@@ -34,8 +34,9 @@ find_package(PNG REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
-# OpenCV (importer side only: calibration, images, and the tests that hold the lens to OpenCV's model).
-find_package(OpenCV 4.5 REQUIRED COMPONENTS core calib3d imgproc imgcodecs videoio)
+# OpenCV (importer side only: calibration (aruco: ChArUco boards), images, and the tests that hold the lens
+# to OpenCV's model).
+find_package(OpenCV 4.5 REQUIRED COMPONENTS core calib3d imgproc imgcodecs videoio aruco)
 
 add_subdirectory(runtime)
 add_subdirectory(importer)

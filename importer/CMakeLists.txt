@@ -20,8 +20,9 @@ oris_importer_subsystem(core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 oris_importer_subsystem(formats PUBLIC oris_importer_core oris_gltf oris_runtime)
 # footage: reading (and writing) what the helmet cameras filmed: PNG/JPEG frame sequences and videos.
 oris_importer_subsystem(footage PUBLIC oris_importer_core opencv_core PRIVATE opencv_imgcodecs opencv_imgproc opencv_videoio)
-# calibrate: the lens and helmet calibration from chessboard images (OpenCV's calib3d).
-oris_importer_subsystem(calibrate PUBLIC oris_importer_formats opencv_core PRIVATE opencv_calib3d opencv_imgproc)
+# calibrate: the lens and helmet calibration from chessboard or ChArUco board images (OpenCV's calib3d and
+# aruco).
+oris_importer_subsystem(calibrate PUBLIC oris_importer_formats opencv_core PRIVATE opencv_calib3d opencv_imgproc opencv_aruco)
 # rig: the procedural face, ICT-FaceKit annotation, the creature sculpt.
 oris_importer_subsystem(rig PUBLIC oris_importer_formats)
 # solve: the per-frame solver of the paper (docs/solve.md) and the vertex error it is measured by.
@@ -64,7 +65,7 @@ target_link_libraries(oris_render PUBLIC oris_render_gl oris_runtime PRIVATE ${O
 file(GLOB ORIS_SYNTH_SOURCES CONFIGURE_DEPENDS synth/src/*.cpp)
 add_library(oris_synth STATIC ${ORIS_SYNTH_SOURCES})
 target_include_directories(oris_synth PUBLIC synth/include)
-target_link_libraries(oris_synth PUBLIC oris_importer_rig oris_importer_footage oris_render PRIVATE opencv_imgproc)
+target_link_libraries(oris_synth PUBLIC oris_importer_rig oris_importer_footage oris_importer_calibrate oris_render PRIVATE opencv_imgproc)
 
 # oris: the command line (spec/cli.md).
 add_library(oris_cli_args STATIC cli/arg_parser.cpp)

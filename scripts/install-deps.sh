@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake pkg-config xz-utils
   libeigen3-dev libtinygltf-dev libdraco-dev nlohmann-json3-dev libstb-dev
-  libglfw3-dev libosmesa6-dev libimgui-dev libpng-dev libopencv-dev
+  libglfw3-dev libosmesa6-dev libimgui-dev libpng-dev libopencv-dev libopencv-contrib-dev
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
   slurm-wlm munge jq
 )

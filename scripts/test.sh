@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds (warnings are errors) and runs every test; then builds the suite
 # again with AddressSanitizer and UndefinedBehaviorSanitizer (the debug preset, build/debug) and runs it
-# all under them (scripts/test-sanitized.sh). ORIS_SANITIZED_PASS=0 skips that second pass (about two
-# thirds of the time on 2 cores).
+# under them, all but three long end-to-end tests (scripts/test-sanitized.sh). ORIS_SANITIZED_PASS=0
+# skips that second pass (about two thirds of the time on 2 cores).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh

@@ -40,7 +40,10 @@ nlohmann::ordered_json calibration_report_json(const HelmetCalibration& calibrat
   nlohmann::ordered_json doc;
   doc["format"] = "oris.calibration_report";
   doc["version"] = 1;
-  doc["board"] = {{"file", board_file}, {"inner_corners", {board.columns, board.rows}}, {"square_m", board.square_m}};
+  doc["board"] = {{"file", board_file},
+                  {"type", board.type == BoardType::charuco ? "charuco" : "chessboard"},
+                  {"inner_corners", {board.columns, board.rows}},
+                  {"square_m", board.square_m}};
   nlohmann::ordered_json cameras = nlohmann::ordered_json::array();
   for (size_t c = 0; c < calibration.cameras.size(); ++c) {
     const CalibratedCamera& cam = calibration.cameras[c];
@@ -67,7 +70,10 @@ nlohmann::ordered_json calibration_report_json(const HelmetCalibration& calibrat
     nlohmann::ordered_json images = nlohmann::ordered_json::array();
     for (const CalibratedImage& image : cam.images) {
       nlohmann::ordered_json i = {{"frame", image.frame}, {"file", image.file}, {"use", use_name(image.use)}};
-      if (image.use != BoardImageUse::kNotFound) i["rms_px"] = image.rms_px;
+      if (image.use != BoardImageUse::kNotFound) {
+        i["corners"] = image.reprojected.size();
+        i["rms_px"] = image.rms_px;
+      }
       images.push_back(i);
     }
     j["per_image"] = images;

@@ -1,6 +1,6 @@
 // `oris calibrate --board B.board.json --camera NAME=FOOTAGE ... --out HELMET.cameras.json
 // [--report R.json] [--qa DIR]`: each camera's intrinsics and lens distortion, and the cameras' poses
-// relative to the first, from images of a chessboard (OpenCV; helmet_calibration.h). FOOTAGE is a frame
+// relative to the first, from images of a chessboard or a ChArUco board (OpenCV; helmet_calibration.h). FOOTAGE is a frame
 // pattern (calib.%04d.png) or a video; the same frame number is the same instant on every camera.
 #include <chrono>
 #include <cstdio>
@@ -13,7 +13,7 @@
 #include "calibration_report.h"
 #include "command_files.h"
 #include "commands.h"
-#include "oris/importer/calibrate/chessboard_corners.h"
+#include "oris/importer/calibrate/board_corners.h"
 #include "oris/importer/calibrate/helmet_calibration.h"
 #include "oris/importer/core/atomic_file.h"
 #include "oris/importer/core/input_error.h"
@@ -70,13 +70,13 @@ CameraBoardImages find_boards(const FootageSource& source, const CalibrationBoar
       const cv::Mat image = read_footage_image(file);
       if (image.size() != sizes[size_t(i)])
         throw InputError(file, "image size", "expected the size its header gave a moment ago (the file changed while read)");
-      out.images[size_t(i)].corners = find_chessboard_corners(footage_grey8(image), board);
+      out.images[size_t(i)].corners = find_board_corners(footage_grey8(image), board);
     });
   } else {
     FootageReader reader(source.path, options);
     FootageFrame frame;
     while (reader.next(frame)) {
-      out.images.push_back({frame.number, reader.frame_source(frame.number), find_chessboard_corners(footage_grey8(frame.image), board)});
+      out.images.push_back({frame.number, reader.frame_source(frame.number), find_board_corners(footage_grey8(frame.image), board)});
       sizes.push_back(frame.image.size());
     }
     if (out.images.empty()) throw InputError(source.path, "camera " + source.camera, "expected board images; the video has no frame");
@@ -87,29 +87,25 @@ CameraBoardImages find_boards(const FootageSource& source, const CalibrationBoar
   return out;
 }
 
-// The QA picture of one image: found corners (OpenCV's colours) and the calibrated lens's reprojection
-// of the board (red circles), with the image's use and RMS.
-cv::Mat qa_picture(const cv::Mat& image, const BoardImage& found, const CalibratedImage& result, const CalibratedCamera& camera,
-                   const CalibrationBoard& board) {
+// The QA picture of one image: found corners (OpenCV's colours for a whole chessboard, green crosses for
+// a ChArUco board's) and the calibrated lens's reprojection of them (red circles), with the image's use and RMS.
+cv::Mat qa_picture(const cv::Mat& image, const BoardImage& found, const CalibratedImage& result, const CalibrationBoard& board) {
   cv::Mat picture;
   cv::cvtColor(footage_grey8(image), picture, cv::COLOR_GRAY2BGR);
   std::string label = found.file + ": ";
   if (found.corners) {
     std::vector<cv::Point2f> corners;
-    for (const Eigen::Vector2d& p : *found.corners) corners.emplace_back(float(p.x() - 0.5), float(p.y() - 0.5));
-    cv::drawChessboardCorners(picture, cv::Size(board.columns, board.rows), corners, true);
-    const Intrinsics& k = *camera.camera.intrinsics;
-    const cv::Mat K = (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx - 0.5, 0, k.fy, k.cy - 0.5, 0, 0, 1);
-    const cv::Mat D(camera.camera.distortion->k, true);
-    std::vector<cv::Point3f> objects;
-    for (const Eigen::Vector3d& c : board.corners(1000.0)) objects.emplace_back(float(c.x()), float(c.y()), 0.0f);
-    cv::Mat rvec, tvec;
-    std::vector<cv::Point2f> projected;
-    cv::solvePnP(objects, corners, K, D, rvec, tvec);
-    cv::projectPoints(objects, rvec, tvec, K, D, projected);
-    for (const cv::Point2f& p : projected) cv::circle(picture, p, 6, cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
+    for (const Eigen::Vector2d& p : found.corners->pixels) corners.emplace_back(float(p.x() - 0.5), float(p.y() - 0.5));
+    if (board.type == BoardType::chessboard) {
+      cv::drawChessboardCorners(picture, cv::Size(board.columns, board.rows), corners, true);
+    } else {
+      for (const cv::Point2f& p : corners) cv::drawMarker(picture, p, cv::Scalar(0, 255, 0), cv::MARKER_CROSS, 9, 1, cv::LINE_AA);
+    }
+    for (const Eigen::Vector2d& p : result.reprojected)
+      cv::circle(picture, cv::Point2f(float(p.x() - 0.5), float(p.y() - 0.5)), 6, cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
     char text[96];
-    std::snprintf(text, sizeof text, "%s, RMS %.3f px", result.use == BoardImageUse::kUsed ? "used" : "rejected", result.rms_px);
+    std::snprintf(text, sizeof text, "%s, %zu corners, RMS %.3f px", result.use == BoardImageUse::kUsed ? "used" : "rejected",
+                  corners.size(), result.rms_px);
     label += text;
   } else {
     label += "board not found";
@@ -123,7 +119,7 @@ cv::Mat qa_picture(const cv::Mat& image, const BoardImage& found, const Calibrat
 int run_calibrate(int argc, char** argv) {
   ArgParser args("oris calibrate",
                  "Each camera's intrinsics and lens distortion, and the cameras' poses relative to the first, from images "
-                 "of a chessboard (OpenCV). Writes a helmet cameras file (space \"helmet\", millimetres).");
+                 "of a chessboard or a ChArUco board (OpenCV). Writes a helmet cameras file (space \"helmet\", millimetres).");
   args.option("board", "B.board.json", "the calibration board (spec/formats.md)", true);
   args.repeated_option("camera", "NAME=FOOTAGE",
                        "a camera's board images: a frame pattern (calib.%04d.png) or a video; the first is the helmet's origin",
@@ -181,7 +177,7 @@ int run_calibrate(int argc, char** argv) {
       FootageReader reader(sources[c].path, FootageReader::Options{first_frame, false, 0, 0});
       for (size_t i = 0; i < found[c].images.size(); ++i) {
         const BoardImage& image = found[c].images[i];
-        const cv::Mat picture = qa_picture(*reader.read(image.frame), image, calibration.cameras[c].images[i], calibration.cameras[c], board);
+        const cv::Mat picture = qa_picture(*reader.read(image.frame), image, calibration.cameras[c].images[i], board);
         write_file_atomically((qa / found[c].camera / ("calib." + std::to_string(image.frame) + ".png")).string(),
                               encode_footage_png(picture));
       }

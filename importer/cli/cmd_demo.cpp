@@ -118,7 +118,7 @@ int calibrate_demo_helmet(const DemoPaths& p) {
   slice.values = performance.values.middleRows(kFirst, kCount);
   write_weights_csv(slice, p.footage_performance);
   if (int rc = run_step("film three frames with the helmet cameras (skin, painted dots, eyes, wide lenses, sensor noise) "
-                        "and the helmet's calibration sequence: a chessboard at 30 poses through the same lenses",
+                        "and the helmet's calibration sequence: a ChArUco board at 30 poses through the same lenses",
                         run_synth, {"synth", "--rig", p.rig, "--weights", p.footage_performance, "--out", p.helmet_shot,
                                     "--footage", "--calibration-poses", "30"}))
     return rc;
@@ -268,7 +268,7 @@ void print_demo_contents(const DemoPaths& p, int viewer) {
   std::printf("  %-34s animator overrides, and frame 66 rendered with them\n", "overrides.json, actor-66-overrides.png");
   std::printf("  %-34s three frames as each helmet camera films them (PNG, 1920x1080 grey)\n", "helmet/footage/<camera>/");
   std::printf("  %-34s what a perfect tracker returns from them; the true lenses\n", "helmet/truth_tracks.json, truth.cameras.json");
-  std::printf("  %-34s the helmet's calibration sequence (chessboard, both cameras, the same lenses)\n", "helmet/calibration");
+  std::printf("  %-34s the helmet's calibration sequence (ChArUco board, both cameras, the same lenses)\n", "helmet/calibration");
   std::printf("  %-34s the calibrated helmet, its report, and its error against the truth\n",
               "helmet.cameras.json, calibration-*.json");
   if (viewer == 0)

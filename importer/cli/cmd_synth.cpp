@@ -1,7 +1,8 @@
 // `oris synth --rig R.rig.json --weights W.csv --out DIR [--noise-px S] [--dropout P] [--seed N]
 // [--cameras FILE.json]`: renders a ground-truth performance through helmet cameras into
 // DIR/capture.json, DIR/truth.pc2 and DIR/truth_weights.csv (and DIR/cameras.json, the helmet rig used).
-// With `--footage [--lens default|none|FILE] [--video] [--rgb] [--motion-blur N] [--calibration-poses N]` also
+// With `--footage [--lens default|none|FILE] [--video] [--rgb] [--motion-blur N] [--calibration-poses N]
+// [--calibration-board charuco|chessboard]` also
 // what the helmet cameras film (DIR/footage, footage_output.h), the truth a perfect tracker returns
 // (DIR/truth_tracks.json), the true lenses and registration, and the helmet's calibration sequence.
 //
@@ -53,12 +54,19 @@ struct CalibrationSequenceFiles {
   std::string folder;  // DIR/calibration
 };
 
+// The board of --calibration-board: oris's ChArUco board (the default) or its 9 x 6 chessboard of 10 mm squares.
+CalibrationBoard calibration_board(const std::string& value, const char* command) {
+  if (value == "charuco") return CalibrationBoard::default_charuco();
+  if (value == "chessboard") return CalibrationBoard{};
+  throw UsageError(std::string(command) + ": --calibration-board must be charuco or chessboard, got \"" + value + "\"");
+}
+
 // Renders and writes DIR/calibration (board file, one PNG per pose and camera) for `helmet` (cameras with
 // lenses, unit_m set): the images in parallel, written in order, through `files` (committed by the caller).
-CalibrationSequenceFiles write_calibration_sequence(CommandFiles& files, const CamerasFile& helmet, const fs::path& out, int poses,
-                                                    std::uint64_t seed, int threads, bool quiet) {
+CalibrationSequenceFiles write_calibration_sequence(CommandFiles& files, const CamerasFile& helmet, const fs::path& out,
+                                                    const CalibrationBoard& board, int poses, std::uint64_t seed, int threads,
+                                                    bool quiet) {
   const fs::path folder = out / "calibration";
-  const CalibrationBoard board;  // 9 x 6 inner corners, 10 mm squares
   const double unit_per_m = 1.0 / helmet.unit_m;
   files.output_folder("--out", folder.string());
   files.output("--out", (folder / "board.board.json").string());
@@ -174,7 +182,7 @@ Registration helmet_registration(const CamerasFile& helmet) {
 // `oris synth calibration`: the calibration sequence of a helmet (synth/calibration_sequence.h).
 int run_synth_calibration(int argc, char** argv) {
   ArgParser args("oris synth calibration",
-                 "Renders the calibration sequence of a synthetic helmet: a chessboard at many poses filmed by every "
+                 "Renders the calibration sequence of a synthetic helmet: a calibration board at many poses filmed by every "
                  "camera through its lens, into DIR/calibration/<camera>/calib.%04d.png with DIR/calibration/board.board.json, "
                  "the true lenses in DIR/truth.cameras.json and the cameras' space in the calibrated helmet's "
                  "(the first camera's frame, mm) in DIR/truth.registration.json.");
@@ -184,6 +192,8 @@ int run_synth_calibration(int argc, char** argv) {
               "(pinhole), or the lenses of FILE's cameras by name", false, "default");
   args.option("out", "DIR", "the folder to write", true);
   args.option("calibration-poses", "N", "board poses (images per camera)", false, "60");
+  args.option("calibration-board", "charuco|chessboard", "the board: a ChArUco board of 12 x 9 squares of 14 mm (seen in "
+              "part, out to the image's corners) or a chessboard of 9 x 6 inner corners, 10 mm (seen whole)", false, "charuco");
   args.option("seed", "N", "random seed: the same seed gives byte-identical files", false, "1");
   args.option("threads", "N", "images rendered in parallel (the result does not depend on it)", false,
               std::to_string(std::max(1u, std::min(8u, std::thread::hardware_concurrency()))));
@@ -193,6 +203,7 @@ int run_synth_calibration(int argc, char** argv) {
   const long poses = args.get_int("calibration-poses"), threads = args.get_int("threads");
   if (poses < 1 || poses > 10000) throw UsageError("oris synth calibration: --calibration-poses must be in 1..10000");
   if (threads < 1 || threads > 256) throw UsageError("oris synth calibration: --threads must be in 1..256");
+  const CalibrationBoard board = calibration_board(args.get("calibration-board"), "oris synth calibration");
   const bool quiet = args.has("quiet");
   const auto start = std::chrono::steady_clock::now();
   CommandFiles files("oris synth calibration");
@@ -206,7 +217,7 @@ int run_synth_calibration(int argc, char** argv) {
   files.check();
   const CamerasFile helmet = calibration_cameras(args, files);
   const CalibrationSequenceFiles written = write_calibration_sequence(
-      files, helmet, out, static_cast<int>(poses), static_cast<std::uint64_t>(args.get_int("seed")), static_cast<int>(threads), quiet);
+      files, helmet, out, board, static_cast<int>(poses), static_cast<std::uint64_t>(args.get_int("seed")), static_cast<int>(threads), quiet);
   write_cameras_file(helmet, (out / "truth.cameras.json").string());
   write_registration(helmet_registration(helmet), (out / "truth.registration.json").string());
   files.commit();
@@ -246,6 +257,8 @@ int run_synth(int argc, char** argv) {
   args.option("motion-blur", "N", "with --footage, render N instants over the open shutter (half a frame) and average "
               "them (1: none)", false, "1");
   args.option("calibration-poses", "N", "with --footage, board poses in the calibration sequence", false, "60");
+  args.option("calibration-board", "charuco|chessboard", "with --footage, the calibration sequence's board (as oris synth "
+              "calibration)", false, "charuco");
   args.flag("quiet", "no progress bar and no summary");
   if (!args.parse(argc, argv)) return 0;
   const bool footage = args.has("footage");
@@ -254,6 +267,7 @@ int run_synth(int argc, char** argv) {
   const long motion_blur = args.get_int("motion-blur"), calibration_poses = args.get_int("calibration-poses");
   if (motion_blur < 1 || motion_blur > 16) throw UsageError("oris synth: --motion-blur must be in 1..16");
   if (calibration_poses < 1 || calibration_poses > 10000) throw UsageError("oris synth: --calibration-poses must be in 1..10000");
+  const CalibrationBoard calibration_board_used = calibration_board(args.get("calibration-board"), "oris synth");
 
   synth::SynthOptions options;
   options.noise_px = args.get_double("noise-px");
@@ -364,7 +378,7 @@ int run_synth(int argc, char** argv) {
     const synth::FootageScene shot = synth::make_footage_scene(scene, options.seed);
     written_footage = write_footage(files, shot, weights, table.frames, fps, look, options.seed, out.string(), args.has("video"),
                                     options.threads, quiet);
-    written_calibration = write_calibration_sequence(files, helmet, out, static_cast<int>(calibration_poses), options.seed,
+    written_calibration = write_calibration_sequence(files, helmet, out, calibration_board_used, static_cast<int>(calibration_poses), options.seed,
                                                      options.threads, quiet);
     write_cameras_file(helmet, (out / "truth.cameras.json").string());
     write_registration(helmet_registration(helmet), (out / "truth.registration.json").string());

@@ -28,7 +28,7 @@ const Subcommand kSubcommands[] = {
     {"rig", "preview", oris::cli::run_rig_preview, "render a rig description's annotation to a PNG"},
     {"rig", "creature", oris::cli::run_rig_creature, "a creature resculpted from the actor's mesh"},
     {"", "synth", oris::cli::run_synth, "render a ground-truth performance through helmet cameras"},
-    {"", "calibrate", oris::cli::run_calibrate, "lens and helmet calibration from chessboard images (OpenCV)"},
+    {"", "calibrate", oris::cli::run_calibrate, "lens and helmet calibration from ChArUco or chessboard images (OpenCV)"},
     {"", "solve", oris::cli::run_solve, "the two-step solve; writes the performance clip"},
     {"", "merge", oris::cli::run_merge, "join solved chunks into one shot"},
     {"", "eval", oris::cli::run_eval, "vertex error per region in mm"},

@@ -33,9 +33,45 @@ TEST(CalibrationBoardFormat, SpecExampleAndRoundTrip) {
   EXPECT_DOUBLE_EQ(back.square_m, 0.01);
 }
 
+TEST(CalibrationBoardFormat, CharucoBoardReadsWritesAndHasTheChessboardsCorners) {
+  const CalibrationBoard b = parse_calibration_board(
+      R"({"format": "oris.board", "version": 1, "type": "charuco", "squares": [12, 9], "square_m": 0.014, "marker_m": 0.01,
+          "dictionary": "DICT_4X4_100"})",
+      "b.board.json");
+  EXPECT_EQ(b.type, BoardType::charuco);
+  EXPECT_EQ(b.columns, 11);  // inner corners: one fewer than the squares
+  EXPECT_EQ(b.rows, 8);
+  EXPECT_DOUBLE_EQ(b.marker_m, 0.01);
+  EXPECT_EQ(b.dictionary, "DICT_4X4_100");
+  EXPECT_EQ(b.corners()[11], Eigen::Vector3d(0.014, 0.028, 0.0));  // corner (0, 1)
+  const std::string text = format_calibration_board(b);
+  EXPECT_NE(text.find("\"type\": \"charuco\""), std::string::npos) << text;
+  EXPECT_EQ(text.find("inner_corners"), std::string::npos) << text;  // a ChArUco board is given by its squares
+  const CalibrationBoard back = parse_calibration_board(text, "round trip");
+  EXPECT_EQ(back.type, BoardType::charuco);
+  EXPECT_EQ(back.columns, 11);
+  EXPECT_EQ(back.rows, 8);
+  EXPECT_DOUBLE_EQ(back.square_m, 0.014);
+  EXPECT_DOUBLE_EQ(back.marker_m, 0.01);
+  EXPECT_EQ(back.dictionary, "DICT_4X4_100");
+  const CalibrationBoard standard = CalibrationBoard::default_charuco();
+  EXPECT_EQ(parse_calibration_board(format_calibration_board(standard), "default").dictionary, "DICT_4X4_100");
+}
+
 TEST(CalibrationBoardFormat, EachRuleIsANamedError) {
   const std::string head = R"({"format": "oris.board", "version": 1, )";
-  EXPECT_NE(error_of(head + R"("type": "charuco", "inner_corners": [9, 6], "square_m": 0.01})").find("type"), std::string::npos);
+  EXPECT_NE(error_of(head + R"("type": "circles", "inner_corners": [9, 6], "square_m": 0.01})").find("type"), std::string::npos);
+  const std::string charuco = head + R"("type": "charuco", "square_m": 0.014, )";
+  EXPECT_NE(error_of(charuco + R"("squares": [12, 8], "marker_m": 0.01, "dictionary": "DICT_4X4_100"})").find("odd number of rows"),
+            std::string::npos);
+  EXPECT_NE(error_of(charuco + R"("squares": [12, 9], "marker_m": 0.01, "dictionary": "DICT_4X4_50"})").find("dictionary: DICT_4X4_50 has 50"),
+            std::string::npos);
+  EXPECT_NE(error_of(charuco + R"("squares": [12, 9], "marker_m": 0.01, "dictionary": "4x4"})").find("dictionary"), std::string::npos);
+  EXPECT_NE(error_of(charuco + R"("squares": [12, 9], "marker_m": 0.014, "dictionary": "DICT_4X4_100"})").find("marker_m"),
+            std::string::npos);
+  EXPECT_NE(error_of(charuco + R"("squares": [12, 9], "dictionary": "DICT_4X4_100"})").find("marker_m"), std::string::npos);
+  EXPECT_NE(error_of(charuco + R"("squares": [2, 9], "marker_m": 0.01, "dictionary": "DICT_4X4_100"})").find("squares"),
+            std::string::npos);
   EXPECT_NE(error_of(head + R"("type": "chessboard", "inner_corners": [8, 6], "square_m": 0.01})").find("one even and one odd"),
             std::string::npos);
   EXPECT_NE(error_of(head + R"("type": "chessboard", "inner_corners": [1, 6], "square_m": 0.01})").find("inner_corners"),

@@ -1,7 +1,8 @@
 // `oris synth calibration` and `oris calibrate` end to end on reduced helmets (two cameras with
-// oris's default HMC lenses, 14 cm apart): at 960x540 the calibration goals against the truth (docs/calibration.md)
-// and at 480x270 the bad inputs (a board file that does not match, images of another size, too few images), each
-// exit 1 naming the file with nothing written.
+// oris's default HMC lenses, 14 cm apart): at 960x540 with the default ChArUco board the calibration goals
+// against the truth (docs/calibration.md), every pixel's undistortion included; at 480x270 with a chessboard
+// the bad inputs (a board file that does not match, images of another size,
+// too few images), each exit 1 naming the file with nothing written.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -52,14 +53,15 @@ struct Sequence {
   fs::path dir, board, left, right, truth;
 };
 
-// `oris synth calibration` of reduced_helmet(width, height) with `poses` poses, in a fresh folder.
-Sequence render_sequence(const std::string& name, int width, int height, int poses) {
+// `oris synth calibration` of reduced_helmet(width, height) with `poses` poses of `board` (charuco or
+// chessboard), in a fresh folder.
+Sequence render_sequence(const std::string& name, int width, int height, int poses, const std::string& board = "charuco") {
   Sequence q;
   q.dir = oris::test::fresh_temp_dir(name);
   write_cameras_file(reduced_helmet(width, height), (q.dir / "helmet.cameras.json").string());
   const auto run = oris::test::run_oris({"synth", "calibration", "--cameras", (q.dir / "helmet.cameras.json").string(), "--out",
-                                         (q.dir / "seq").string(), "--calibration-poses", std::to_string(poses), "--threads",
-                                         "2", "--quiet"});
+                                         (q.dir / "seq").string(), "--calibration-poses", std::to_string(poses),
+                                         "--calibration-board", board, "--threads", "2", "--quiet"});
   EXPECT_EQ(run.exit_code, 0) << run.err;
   q.board = q.dir / "seq/calibration/board.board.json";
   q.left = q.dir / "seq/calibration/hmc_left/calib.%04d.png";
@@ -85,8 +87,12 @@ TEST(CliCalibrate, MeetsTheCalibrationGoalsOnTheSyntheticSequence) {
   EXPECT_EQ(calibrated.space, "helmet");
   EXPECT_DOUBLE_EQ(calibrated.unit_m, 0.001);
   const nlohmann::json j = nlohmann::json::parse(read_file(report.string()));
+  EXPECT_EQ(j["board"]["type"], "charuco");
   ASSERT_EQ(j["cameras"].size(), 2u);
   for (const auto& camera : j["cameras"]) {
+    int partial = 0;  // views of part of the board: the ones that reach the image's corners
+    for (const auto& image : camera["per_image"]) partial += image["use"] == "used" && image["corners"].get<int>() < 88;
+    EXPECT_GE(partial, 5) << camera["name"];
     EXPECT_GE(camera["images_used"].get<int>(), 20) << camera["name"];
     EXPECT_LE(camera["rms_px"].get<double>(), 0.1) << camera["name"];
     RecordProperty("rms_px_" + camera["name"].get<std::string>(), message_number(camera["rms_px"].get<double>()));
@@ -107,15 +113,22 @@ TEST(CliCalibrate, MeetsTheCalibrationGoalsOnTheSyntheticSequence) {
     EXPECT_LE(e.focal_y_rel, 0.002) << e.camera;
     EXPECT_LE(e.rotation_deg, 0.05) << e.camera;
     EXPECT_LE(std::abs(e.baseline_mm), 0.2) << e.camera;
-    // The goal is 0.2 px at every pixel; the board does not reach the image's corners on every camera, where
-    // the fitted distortion extrapolates (docs/calibration.md has the figures). This bound catches regressions.
-    EXPECT_LE(e.undistortion_p99_px, 1.5) << e.camera;
-    EXPECT_LE(e.undistortion_max_px, 3.0) << e.camera;
+    EXPECT_LE(e.undistortion_max_px, 0.2) << e.camera << ", worst at pixel " << e.worst_pixel_x << ", " << e.worst_pixel_y;
     RecordProperty("undistortion_max_px_" + e.camera, message_number(e.undistortion_max_px));
     RecordProperty("undistortion_p99_px_" + e.camera, message_number(e.undistortion_p99_px));
     RecordProperty("rotation_deg_" + e.camera, message_number(e.rotation_deg));
     RecordProperty("baseline_mm_" + e.camera, message_number(e.baseline_mm));
   }
+  // The same images with a board file of another dictionary: no marker is read, so no board is found.
+  const fs::path other = s.dir / "other.board.json";
+  write_file_atomically(other.string(), R"({"format": "oris.board", "version": 1, "type": "charuco", "squares": [12, 9],
+                                            "square_m": 0.014, "marker_m": 0.01, "dictionary": "DICT_5X5_100"})");
+  const fs::path not_written = s.dir / "other.cameras.json";
+  const auto mismatch = calibrate(other, s.left, s.right, not_written);
+  EXPECT_EQ(mismatch.exit_code, 1) << mismatch.err;
+  EXPECT_NE(mismatch.err.find("other.board.json (ChArUco, 11 x 8 inner corners)"), std::string::npos) << mismatch.err;
+  EXPECT_NE(mismatch.err.find("found in 0 of 60"), std::string::npos) << mismatch.err;
+  EXPECT_FALSE(fs::exists(not_written));
 }
 
 TEST(CliCalibrate, SameImagesForAnyThreadCount) {
@@ -141,9 +154,10 @@ fs::path copy_images(const fs::path& from, const fs::path& to, int count) {
   return to;
 }
 
-// None of these needs the board found, so a small, short sequence does.
+// None of these needs the board found, so a small, short sequence does. (A chessboard sequence that
+// calibrates: SynthFootageCli.WritesFootage...)
 TEST(CliCalibrate, BadInputsNameTheFileAndWriteNothing) {
-  const Sequence s = render_sequence("cli_calibrate_bad", 480, 270, 12);
+  const Sequence s = render_sequence("cli_calibrate_bad", 480, 270, 12, "chessboard");
   const fs::path out = s.dir / "bad.cameras.json";
   {  // a board file with other counts: the board is found nowhere
     const fs::path board = s.dir / "other.board.json";

@@ -12,6 +12,7 @@
 #include "oris/importer/core/input_error.h"
 #include "oris/importer/footage/footage_image.h"
 #include "oris/importer/footage/footage_reader.h"
+#include "oris/importer/formats/calibration_board_io.h"
 #include "oris/importer/formats/capture_io.h"
 #include "oris/importer/formats/registration_io.h"
 #include "oris/importer/formats/weights_csv_io.h"
@@ -83,7 +84,8 @@ TEST(SynthFootageCli, WritesFootageVideosTruthAndACalibrationSequenceThatCalibra
   struct {
     fs::path dir, out;
   } s{inputs().dir, inputs().dir / "shot"};
-  const auto run = synth(s.out, inputs().cameras, kPoses, "2", {"--video"});
+  // The spec's chessboard (the default ChArUco board is calibrated by CliCalibrate's goal test).
+  const auto run = synth(s.out, inputs().cameras, kPoses, "2", {"--video", "--calibration-board", "chessboard"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const CamerasFile truth = read_cameras_file((s.out / "truth.cameras.json").string());
   ASSERT_EQ(truth.cameras.size(), 2u);
@@ -138,7 +140,8 @@ TEST(SynthFootageCli, WritesFootageVideosTruthAndACalibrationSequenceThatCalibra
   const Registration registration = read_registration((s.out / "truth.registration.json").string());
   EXPECT_NEAR(registration.scale, oris::test::procedural_setup().desc.unit_m / 0.001, 1e-9);
 
-  // `oris calibrate` of its own calibration sequence recovers the true lenses.
+  // `oris calibrate` of its own calibration sequence (a chessboard) recovers the true lenses.
+  EXPECT_EQ(read_calibration_board((s.out / "calibration/board.board.json").string()).type, BoardType::chessboard);
   const fs::path helmet = s.dir / "helmet.cameras.json";
   const auto calibrate = run_oris({"calibrate", "--board", (s.out / "calibration/board.board.json").string(), "--camera",
                              "hmc_left=" + (s.out / "calibration/hmc_left/calib.%04d.png").string(), "--camera",

@@ -5,6 +5,7 @@
 #include <map>
 #include <opencv2/calib3d.hpp>
 
+#include "oris/importer/calibrate/charuco_corners.h"
 #include "oris/importer/core/camera_projection.h"
 #include "oris/importer/core/input_error.h"
 
@@ -14,20 +15,46 @@ namespace {
 
 constexpr double kMillimetresPerMetre = 1000.0;
 
-std::vector<cv::Point3f> object_points(const CalibrationBoard& board) {
+// The board points (mm) of the corners found, in their order.
+std::vector<cv::Point3f> object_points(const CalibrationBoard& board, const BoardCorners& found) {
   std::vector<cv::Point3f> out;
-  for (const Eigen::Vector3d& c : board.corners(kMillimetresPerMetre)) out.emplace_back(float(c.x()), float(c.y()), 0.0f);
+  for (int id : found.ids) {
+    const Eigen::Vector3d c = board.corner(id % board.columns, id / board.columns, kMillimetresPerMetre);
+    out.emplace_back(float(c.x()), float(c.y()), 0.0f);
+  }
   return out;
 }
 
-std::vector<cv::Point2f> image_points(const std::vector<Eigen::Vector2d>& corners) {
+std::vector<cv::Point2f> image_points(const BoardCorners& found) {
   std::vector<cv::Point2f> out;
-  for (const Eigen::Vector2d& c : corners) out.emplace_back(float(c.x()), float(c.y()));
+  for (const Eigen::Vector2d& c : found.pixels) out.emplace_back(float(c.x()), float(c.y()));
   return out;
+}
+
+// The corners both views found (ids ascending in both): each view's pixels of them, and their board points.
+void common_corners(const CalibrationBoard& board, const BoardCorners& a, const BoardCorners& b,
+                    std::vector<cv::Point3f>& objects, std::vector<cv::Point2f>& points_a, std::vector<cv::Point2f>& points_b) {
+  BoardCorners ca, cb;
+  for (size_t i = 0, j = 0; i < a.ids.size() && j < b.ids.size();) {
+    if (a.ids[i] < b.ids[j]) {
+      ++i;
+    } else if (b.ids[j] < a.ids[i]) {
+      ++j;
+    } else {
+      ca.ids.push_back(a.ids[i]);
+      ca.pixels.push_back(a.pixels[i++]);
+      cb.pixels.push_back(b.pixels[j++]);
+    }
+  }
+  objects = object_points(board, ca);
+  points_a = image_points(ca);
+  cb.ids = ca.ids;
+  points_b = image_points(cb);
 }
 
 std::string board_words(const CalibrationBoard& board, const std::string& board_file) {
-  return board_file + " (" + std::to_string(board.columns) + " x " + std::to_string(board.rows) + " inner corners)";
+  return board_file + " (" + std::string(board.type == BoardType::charuco ? "ChArUco, " : "") + std::to_string(board.columns) +
+         " x " + std::to_string(board.rows) + " inner corners)";
 }
 
 const cv::TermCriteria kCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 200, 1e-12);
@@ -59,26 +86,29 @@ CalibratedCamera calibrate_one(const CameraBoardImages& in, const CalibrationBoa
   out.camera.height = in.height;
   std::vector<size_t> found;
   for (size_t i = 0; i < in.images.size(); ++i) {
-    out.images.push_back({in.images[i].frame, in.images[i].file, BoardImageUse::kNotFound, 0.0});
+    out.images.push_back({in.images[i].frame, in.images[i].file, BoardImageUse::kNotFound, 0.0, {}});
     if (in.images[i].corners) found.push_back(i);
   }
   if (int(found.size()) < kMinCalibrationViews)
     throw InputError(in.footage, "camera " + in.camera,
-                     "expected the board of " + board_words(board, board_file) + " whole in at least " +
+                     "expected the board of " + board_words(board, board_file) +
+                         (board.type == BoardType::chessboard ? " whole" : "") + " in at least " +
                          std::to_string(kMinCalibrationViews) + " images; it is found in " + std::to_string(found.size()) +
                          " of " + std::to_string(in.images.size()) + " (does the board file match the board filmed?)");
-  const std::vector<cv::Point3f> board_points = object_points(board);
   std::vector<size_t> use = found;
   LensFit fit;
   for (int round = 0; round < 2; ++round) {
-    std::vector<std::vector<cv::Point3f>> objects(use.size(), board_points);
+    std::vector<std::vector<cv::Point3f>> objects;
     std::vector<std::vector<cv::Point2f>> images;
-    for (size_t i : use) images.push_back(image_points(*in.images[i].corners));
+    for (size_t i : use) {
+      objects.push_back(object_points(board, *in.images[i].corners));
+      images.push_back(image_points(*in.images[i].corners));
+    }
     fit = fit_lens(objects, images, cv::Size(in.width, in.height));
     if (round == 1) break;
     std::vector<double> sorted = fit.view_rms;
     std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
-    const double limit = std::max(3.0 * sorted[sorted.size() / 2], 0.3);
+    const double limit = std::max(2.0 * sorted[sorted.size() / 2], 0.1);
     std::vector<size_t> kept;
     for (size_t k = 0; k < use.size(); ++k)
       if (fit.view_rms[k] <= limit) kept.push_back(use[k]);
@@ -95,10 +125,14 @@ CalibratedCamera calibrate_one(const CameraBoardImages& in, const CalibrationBoa
     std::vector<cv::Point2f> projected;
     cv::Mat rvec, tvec;
     const std::vector<cv::Point2f> pts = image_points(*in.images[i].corners);
+    const std::vector<cv::Point3f> board_points = object_points(board, *in.images[i].corners);
     cv::solvePnP(board_points, pts, fit.K, fit.dist, rvec, tvec, false, cv::SOLVEPNP_ITERATIVE);
     cv::projectPoints(board_points, rvec, tvec, fit.K, fit.dist, projected);
     double sum = 0;
-    for (size_t k = 0; k < pts.size(); ++k) sum += std::pow(cv::norm(projected[k] - pts[k]), 2);
+    for (size_t k = 0; k < pts.size(); ++k) {
+      sum += std::pow(cv::norm(projected[k] - pts[k]), 2);
+      out.images[i].reprojected.emplace_back(projected[k].x, projected[k].y);
+    }
     out.images[i].rms_px = std::sqrt(sum / double(pts.size()));
     if (out.images[i].use != BoardImageUse::kRejected) out.images[i].use = BoardImageUse::kUsed;
   }
@@ -150,7 +184,6 @@ HelmetCalibration calibrate_helmet(const std::vector<CameraBoardImages>& cameras
   Pose identity = Pose::Zero();
   identity.leftCols<3>().setIdentity();
   result.cameras[0].camera.pose = identity;
-  const std::vector<cv::Point3f> board_points = object_points(board);
   for (size_t c = 1; c < cameras.size(); ++c) {
     std::map<int, const BoardImage*> first;
     for (const BoardImage& image : cameras[0].images)
@@ -161,9 +194,13 @@ HelmetCalibration calibrate_helmet(const std::vector<CameraBoardImages>& cameras
       if (!image.corners || !std::count(used[c].begin(), used[c].end(), image.frame)) continue;
       const auto it = first.find(image.frame);
       if (it == first.end()) continue;
-      objects.push_back(board_points);
-      points0.push_back(image_points(*it->second->corners));
-      points1.push_back(image_points(*image.corners));
+      std::vector<cv::Point3f> common;
+      std::vector<cv::Point2f> p0, p1;
+      common_corners(board, *it->second->corners, *image.corners, common, p0, p1);
+      if (board.type == BoardType::charuco && int(common.size()) < kMinCharucoCorners) continue;
+      objects.push_back(std::move(common));
+      points0.push_back(std::move(p0));
+      points1.push_back(std::move(p1));
     }
     CalibratedCamera& out = result.cameras[c];
     out.shared_views = int(objects.size());

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <optional>
 
+#include "oris/importer/calibrate/charuco_pattern.h"
 #include "oris/importer/core/lens.h"
 
 using namespace oris::importer;
@@ -75,6 +76,49 @@ bool sees_whole_board(const Camera& c, const CalibrationBoard& board, double uni
   return true;
 }
 
+// The pixels of the inner corners of a ChArUco board that camera c can find at `pose` (the printed side
+// facing it): those whose 2 x 2 squares around them (the markers that name them) are on the image, 3 px
+// inside, each square side at least 28 px (a marker cell of 3.3 px, a refinement window of 2.5 px each side).
+std::vector<Eigen::Vector2d> charuco_corners_seen(const Camera& c, const CalibrationBoard& board, double unit_per_m,
+                                                  const BoardPose& pose) {
+  std::vector<Eigen::Vector2d> out;
+  const CameraFrame f = camera_frame(c);
+  const Eigen::Vector3d centre = pose.rotation * (unit_per_m * Eigen::Vector3d(0.5 * (board.columns + 1) * board.square_m,
+                                                                               0.5 * (board.rows + 1) * board.square_m, 0)) +
+                                 pose.translation;
+  if ((-pose.rotation.col(2)).dot((f.centre - centre).normalized()) < std::cos(72 * kDegree)) return out;
+  // The squares' corners (columns + 2) x (rows + 2), the outer ones included.
+  const int nu = board.columns + 2, nv = board.rows + 2;
+  std::vector<std::optional<Eigen::Vector2d>> grid(size_t(nu * nv));
+  for (int v = 0; v < nv; ++v)
+    for (int u = 0; u < nu; ++u) {
+      const Eigen::Vector3d b(u * board.square_m, v * board.square_m, 0.0);
+      std::optional<Eigen::Vector2d> px = sensor_pixel(c, f, pose.rotation * (unit_per_m * b) + pose.translation);
+      if (px && (px->x() < 3.0 || px->y() < 3.0 || px->x() > c.width - 3.0 || px->y() > c.height - 3.0)) px.reset();
+      grid[size_t(v * nu + u)] = px;
+    }
+  for (int b = 0; b < board.rows; ++b)
+    for (int a = 0; a < board.columns; ++a) {
+      bool ok = true;  // grid points (a .. a + 2, b .. b + 2) around inner corner (a, b) = grid (a + 1, b + 1)
+      for (int dv = 0; dv <= 2 && ok; ++dv)
+        for (int du = 0; du <= 2 && ok; ++du) {
+          const auto& p = grid[size_t((b + dv) * nu + a + du)];
+          ok = p.has_value();
+          if (ok && du > 0) ok = (*p - *grid[size_t((b + dv) * nu + a + du - 1)]).norm() >= 28.0;
+          if (ok && dv > 0) ok = (*p - *grid[size_t((b + dv - 1) * nu + a + du)]).norm() >= 28.0;
+        }
+      if (ok) out.push_back(*grid[size_t((b + 1) * nu + a + 1)]);
+    }
+  return out;
+}
+
+// Whether camera c films a view of the board that calibrates: the whole board (a chessboard), or at least
+// 24 of a ChArUco board's corners.
+bool sees_board(const Camera& c, const CalibrationBoard& board, double unit_per_m, const BoardPose& pose) {
+  if (board.type == BoardType::chessboard) return sees_whole_board(c, board, unit_per_m, pose, 12.0);
+  return charuco_corners_seen(c, board, unit_per_m, pose).size() >= 24;
+}
+
 Eigen::Matrix3d axis_angle(const Eigen::Vector3d& axis, double angle) {
   return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
 }
@@ -119,8 +163,13 @@ std::vector<BoardPose> calibration_board_poses(const std::vector<Camera>& camera
     const bool shared = ncam > 1 && k % 3 == 2;
     const int target = shared ? -1 : (k - k / 3 * (ncam > 1 ? 1 : 0)) % ncam;
     const int cell = shared ? 0 : next_cell[size_t(target)]++;
-    // Cells visited in a spread order: 0 7 14 1 8 ... of the 5 x 4 grid (7 is prime to 20).
-    const int spread = (cell * 7) % (kCellsX * kCellsY);
+    // Cells visited in a spread order: 0 7 14 1 8 ... of the 5 x 4 grid (7 is prime to 20). A ChArUco
+    // board visits the image's four corner cells first, then the spread order from its sixth place (so that
+    // with 20 poses a camera, 60 in all, the four it leaves out are not corners): the corners twice.
+    constexpr int kCorners[4] = {0, kCellsX - 1, kCellsX * (kCellsY - 1), kCellsX * kCellsY - 1};
+    const int spread = board.type == BoardType::charuco && cell < 4 ? kCorners[cell]
+                       : board.type == BoardType::charuco       ? ((cell - 4 + 5) * 7) % (kCellsX * kCellsY)
+                                                                : (cell * 7) % (kCellsX * kCellsY);
     // Up to 300 draws; the whole board must be seen. A shared pose takes the first that every camera sees;
     // a camera's pose the one whose nearest inner corner comes closest to its cell's anchor: the image's
     // corner or edge for a cell on the border (so that the lens is measured out to the corners), the cell's
@@ -134,33 +183,42 @@ std::vector<BoardPose> calibration_board_poses(const std::vector<Camera>& camera
                                      0.04 * (2 * random.uniform() - 1));
         const BoardPose candidate = facing_pose(board, unit_per_m, converge + unit_per_m * offset, helmet, right, random);
         found = std::all_of(cameras.begin(), cameras.end(),
-                            [&](const Camera& c) { return sees_whole_board(c, board, unit_per_m, candidate, 12.0); });
+                            [&](const Camera& c) { return sees_board(c, board, unit_per_m, candidate); });
         if (found || attempt == 0) pose = candidate;
         continue;
       }
       const Camera& c = cameras[size_t(target)];
       const CameraFrame& f = frames[size_t(target)];
       const int gx = spread % kCellsX, gy = spread / kCellsX;
-      // The cell widened to the image's border where it touches it.
-      const double x0 = gx == 0 ? -0.1 : double(gx) / kCellsX, x1 = gx == kCellsX - 1 ? 1.1 : double(gx + 1) / kCellsX;
-      const double y0 = gy == 0 ? -0.1 : double(gy) / kCellsY, y1 = gy == kCellsY - 1 ? 1.1 : double(gy + 1) / kCellsY;
+      // The cell widened to the image's border where it touches it (a chessboard: a tenth beyond it).
+      const double out = board.type == BoardType::charuco ? 0.0 : 0.1;
+      const double x0 = gx == 0 ? -out : double(gx) / kCellsX, x1 = gx == kCellsX - 1 ? 1 + out : double(gx + 1) / kCellsX;
+      const double y0 = gy == 0 ? -out : double(gy) / kCellsY, y1 = gy == kCellsY - 1 ? 1 + out : double(gy + 1) / kCellsY;
       const double sx = x0 + (x1 - x0) * random.uniform(), sy = y0 + (y1 - y0) * random.uniform();
       const Intrinsics& in = *c.intrinsics;
       const Eigen::Vector2d sensor((sx * c.width - in.cx) / in.fx, (sy * c.height - in.cy) / in.fy);
-      const std::optional<Eigen::Vector2d> ideal = undistort_normalized(c.distortion.value_or(Distortion{}), sensor);
+      std::optional<Eigen::Vector2d> ideal = undistort_normalized(c.distortion.value_or(Distortion{}), sensor);
       if (!ideal) continue;
+      // A ChArUco board on a border cell hangs over the border: its centre up to 30% farther out, in the
+      // ideal pinhole's terms (the lens model does not invert far beyond the image).
+      if (board.type == BoardType::charuco && (gx == 0 || gy == 0 || gx == kCellsX - 1 || gy == kCellsY - 1))
+        *ideal *= 1.0 + 0.3 * random.uniform();
       const Eigen::Vector3d direction = (f.R.transpose() * Eigen::Vector3d(ideal->x(), ideal->y(), 1.0)).normalized();
       const double distance = (0.10 + 0.12 * random.uniform()) * unit_per_m;
       const BoardPose candidate =
           facing_pose(board, unit_per_m, f.centre + distance * direction, f.centre, f.R.row(0).transpose(), random);
       if (attempt == 0) pose = candidate;
-      if (!sees_whole_board(c, board, unit_per_m, candidate, 12.0)) continue;
+      if (!sees_board(c, board, unit_per_m, candidate)) continue;
       const Eigen::Vector2d anchor(c.width * (gx == 0 ? 0.0 : gx == kCellsX - 1 ? 1.0 : (gx + 0.5) / kCellsX),
                                    c.height * (gy == 0 ? 0.0 : gy == kCellsY - 1 ? 1.0 : (gy + 0.5) / kCellsY));
       double nearest = std::numeric_limits<double>::infinity();
-      for (const Eigen::Vector3d& b : board.corners(unit_per_m))
-        if (const auto px = sensor_pixel(c, f, candidate.rotation * b + candidate.translation))
-          nearest = std::min(nearest, (*px - anchor).norm());
+      if (board.type == BoardType::charuco) {
+        for (const Eigen::Vector2d& px : charuco_corners_seen(c, board, unit_per_m, candidate)) nearest = std::min(nearest, (px - anchor).norm());
+      } else {
+        for (const Eigen::Vector3d& b : board.corners(unit_per_m))
+          if (const auto px = sensor_pixel(c, f, candidate.rotation * b + candidate.translation))
+            nearest = std::min(nearest, (*px - anchor).norm());
+      }
       if (nearest < best) {
         best = nearest;
         pose = candidate;
@@ -208,11 +266,18 @@ cv::Mat render_board_image(const SensorRays& rays, const CalibrationBoard& board
     b = local.head<2>();
     return b.x() >= e.u0 && b.x() < e.u1 && b.y() >= e.v0 && b.y() < e.v1;
   };
-  // What a ray sees: -1 the room, -2 the white margin, else square i + (columns + 1) j.
+  // What a ray sees: -1 the room, -2 the white margin, -3 the board's back, else the print: square
+  // i + (columns + 1) j of a chessboard, CharucoPattern's code of a ChArUco board.
+  const std::optional<CharucoPattern> charuco =
+      board.type == BoardType::charuco ? std::optional<CharucoPattern>(std::in_place, board) : std::nullopt;
   auto region = [&](const Eigen::Vector2d& n) {
     Eigen::Vector2d b;
     if (!hit(n, b)) return -1;
     if (!front) return -3;
+    if (charuco) {
+      const int code = charuco->code(b);
+      return code < 0 ? -2 : code;
+    }
     const int i = static_cast<int>(std::floor(b.x() / board.square_m)), j = static_cast<int>(std::floor(b.y() / board.square_m));
     if (i < 0 || j < 0 || i > board.columns || j > board.rows) return -2;
     return i + (board.columns + 1) * j;
@@ -221,6 +286,7 @@ cv::Mat render_board_image(const SensorRays& rays, const CalibrationBoard& board
   auto print = [&](int code) {  // the board's albedo: back, margin, squares
     if (code == -3) return 0.32;
     if (code == -2) return 0.86;
+    if (charuco) return charuco->dark(code) ? 0.05 : 0.86;
     return CalibrationBoard::square_is_black(code % (board.columns + 1), code / (board.columns + 1)) ? 0.05 : 0.86;
   };
   // Light on the board's plane at ray n: a lamp on the helmet plus the room's, a matte print.

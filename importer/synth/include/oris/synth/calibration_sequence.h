@@ -1,9 +1,10 @@
-// The calibration sequence of a synthetic helmet (spec/formats.md, "Ground truth"): a printed chessboard
-// held at many poses in front of the helmet and filmed by every camera at once through its lens, as a
-// stage films one before a shot. Poses are drawn so that each camera sees the whole board all over its
-// image (its corners included) at 10 to 22 cm, tilted 15 to 50 degrees, and about a third of them are
-// seen by every camera (for the cameras' relative poses); a camera that sees only part of the board
-// films that too (a calibration rejects it). Space: the cameras' (rig units, `unit_per_m` of them to the
+// The calibration sequence of a synthetic helmet (spec/formats.md, "Ground truth"): a printed board
+// (calibration_board.h: a chessboard or a ChArUco board) held at many poses in front of the helmet and
+// filmed by every camera at once through its lens, as a stage films one before a shot. Poses are drawn
+// so that each camera sees the board all over its image at 10 to 22 cm, tilted 15 to 50 degrees: a
+// chessboard whole, a ChArUco board at least 24 corners of it, hanging over the image's border so that its
+// corners reach the image's corners; about a third of the poses are seen by every camera (for the cameras'
+// relative poses). A camera that sees too little of the board films that too (a calibration rejects it). Space: the cameras' (rig units, `unit_per_m` of them to the
 // metre). Images: 8-bit grey, the board lit by a light on the helmet, through SensorModel.
 // Deterministic for a seed; render_board_image is safe from any thread.
 #pragma once

@@ -1,14 +1,15 @@
 // Calibrating a helmet from its calibration sequence (OpenCV): each camera's intrinsics and
-// Brown-Conrady distortion from every image where it sees the whole board (calibrateCamera, then again
-// without the images whose reprojection RMS is over max(3 x the median, 0.3 px)), then every other
-// camera's pose relative to the first from the images both see at once (stereoCalibrate, intrinsics
-// fixed). The result is a helmet cameras file (spec/formats.md): space "helmet", the first camera's
+// Brown-Conrady distortion from every image where it finds the board (board_corners.h: a chessboard
+// whole, a ChArUco board's corners its markers name; calibrateCamera, then again without the images whose
+// reprojection RMS is over max(3 x the median, 0.3 px)), then every other camera's pose relative to the
+// first from the images both see at once, on the corners both find (stereoCalibrate, intrinsics fixed). The result is a helmet cameras file (spec/formats.md): space "helmet", the first camera's
 // frame, millimetres (unit_m 0.001). Pixels in oris's convention. docs/calibration.md has the math and
 // the measured accuracy.
 //
 // Errors: InputError naming the camera's footage and the board file: fewer than kMinCalibrationViews
-// images where the board is found whole (a board file that disagrees with the images finds none), fewer
-// than kMinSharedViews images a camera shares with the first. Not thread-safe per call; calls are
+// images where the board is found (a board file that disagrees with the images finds none), fewer than
+// kMinSharedViews images a camera shares with the first (with at least kMinCharucoCorners corners in
+// common). Not thread-safe per call; calls are
 // independent.
 #pragma once
 
@@ -17,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "oris/importer/calibrate/board_corners.h"
 #include "oris/importer/core/camera.h"
 #include "oris/importer/formats/calibration_board.h"
 #include "oris/importer/formats/capture_io.h"
@@ -30,7 +32,7 @@ inline constexpr int kMinSharedViews = 5;
 struct BoardImage {
   int frame = 0;              // the sequence's frame number (the same number is the same instant on every camera)
   std::string file;           // for messages and the report
-  std::optional<std::vector<Eigen::Vector2d>> corners;  // chessboard_corners.h; nullopt: not found whole
+  std::optional<BoardCorners> corners;  // board_corners.h; nullopt: not found
 };
 
 struct CameraBoardImages {
@@ -47,6 +49,7 @@ struct CalibratedImage {
   std::string file;
   BoardImageUse use = BoardImageUse::kNotFound;
   double rms_px = 0;  // reprojection RMS over its corners (found images)
+  std::vector<Eigen::Vector2d> reprojected;  // found images: its corners (BoardImage's order) through the calibrated lens
 };
 
 struct CalibratedCamera {

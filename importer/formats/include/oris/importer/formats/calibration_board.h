@@ -2,18 +2,43 @@
 // chessboard of (columns + 1) x (rows + 1) squares with columns x rows inner corners. Board coordinates
 // are metres, origin at the outer corner of square (0, 0) (a black one), x along the columns, y along the
 // rows, z into the board (a right-handed frame that a camera facing the printed side sees unmirrored).
-// Inner corner (a, b) is at ((a + 1) s, (b + 1) s, 0). One count even and the other odd (checked by the
-// reader), so no rotation maps the board onto itself and every view orders its corners the same way.
+// Inner corner (a, b) is at ((a + 1) s, (b + 1) s, 0).
+//   chessboard: one count even and the other odd (checked by the reader), so no rotation maps the board
+//     onto itself and every view orders its corners the same way; a view must see every corner.
+//   charuco: a ChArUco board (OpenCV's aruco module): an ArUco marker of side marker_m in every white
+//     square, ids 0, 1, ... row by row, from one of OpenCV's predefined dictionaries; the markers name the
+//     corners, so a view may see part of the board (the image's corners included). The layout is OpenCV
+//     4.6's, which later versions call the legacy one where the square rows are even: the reader asks for
+//     an odd number of square rows (an even count of inner-corner rows), where both agree.
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 namespace oris::importer {
 
+enum class BoardType { chessboard, charuco };
+
 struct CalibrationBoard {
-  int columns = 9, rows = 6;  // inner corners along x and y
+  BoardType type = BoardType::chessboard;
+  int columns = 9, rows = 6;  // inner corners along x and y (a ChArUco board has columns + 1 x rows + 1 squares)
   double square_m = 0.01;     // side of a square, metres
+  double marker_m = 0.0;      // charuco: side of a marker, metres, under square_m
+  std::string dictionary;     // charuco: OpenCV's predefined dictionary, e.g. "DICT_4X4_100"
+
+  // The ChArUco board oris synth films by default: 12 x 9 squares of 14 mm (11 x 8 inner corners),
+  // 10 mm markers of DICT_4X4_100 (16.8 x 12.6 cm).
+  static CalibrationBoard default_charuco() {
+    CalibrationBoard b;
+    b.type = BoardType::charuco;
+    b.columns = 11;
+    b.rows = 8;
+    b.square_m = 0.014;
+    b.marker_m = 0.010;
+    b.dictionary = "DICT_4X4_100";
+    return b;
+  }
 
   int corner_count() const { return columns * rows; }
   // Inner corner (a, b), row-major (index b * columns + a), in board coordinates scaled by `unit_per_m`.
