@@ -87,7 +87,9 @@ inline std::string parse_and_round_trip(ImporterReader reader, const std::string
     case ImporterReader::kBoard: {
       const CalibrationBoard a = parse_calibration_board(bytes, kFuzzPath);
       const CalibrationBoard b = parse_calibration_board(format_calibration_board(a), "round trip");
-      if (a.columns != b.columns || a.rows != b.rows || a.square_m != b.square_m) return "the board changed in a round trip";
+      if (a.type != b.type || a.columns != b.columns || a.rows != b.rows || a.square_m != b.square_m || a.marker_m != b.marker_m ||
+          a.dictionary != b.dictionary)
+        return "the board changed in a round trip";
       return "";
     }
     case ImporterReader::kRegistration: {
@@ -160,7 +162,9 @@ inline std::vector<std::string> importer_reader_seeds(ImporterReader reader) {
       return {encode_footage_png(grey), encode_footage_png(colour), std::string(jpeg.begin(), jpeg.end())};
     }
     case ImporterReader::kBoard:
-      return {R"({"format": "oris.board", "version": 1, "type": "chessboard", "inner_corners": [9, 6], "square_m": 0.01})"};
+      return {R"({"format": "oris.board", "version": 1, "type": "chessboard", "inner_corners": [9, 6], "square_m": 0.01})",
+              R"({"format": "oris.board", "version": 1, "type": "charuco", "squares": [12, 9], "square_m": 0.014, "marker_m": 0.01,
+                  "dictionary": "DICT_4X4_100"})"};
     case ImporterReader::kRegistration:
       return {R"({"format": "oris.registration", "version": 1,
                   "rig_to_helmet": [[0.6, 0, -0.8, 33.68], [0, 1, 0, -7.42], [0.8, 0, 0.6, 268.9]],
