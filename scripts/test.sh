@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds (warnings are errors) and runs every test; then builds the suite
 # again with AddressSanitizer and UndefinedBehaviorSanitizer (the debug preset, build/debug) and runs it
-# under them, all but three long end-to-end tests (scripts/test-sanitized.sh). ORIS_SANITIZED_PASS=0
+# under them, all but four long end-to-end tests (scripts/test-sanitized.sh). ORIS_SANITIZED_PASS=0
 # skips that second pass (about two thirds of the time on 2 cores).
 set -euo pipefail
 cd "$(dirname "$0")/.."
