@@ -54,6 +54,13 @@ TEST(CalibrationBoardFormat, CharucoBoardReadsWritesAndHasTheChessboardsCorners)
   EXPECT_DOUBLE_EQ(back.square_m, 0.014);
   EXPECT_DOUBLE_EQ(back.marker_m, 0.01);
   EXPECT_EQ(back.dictionary, "DICT_4X4_100");
+  // OpenCV's enumeration (opencv2/aruco/dictionary.hpp): DICT_4X4_50 = 0 ... DICT_7X7_1000 = 15.
+  EXPECT_EQ(predefined_aruco_dictionary("DICT_4X4_50")->opencv_index, 0);
+  EXPECT_EQ(predefined_aruco_dictionary("DICT_5X5_250")->opencv_index, 6);
+  EXPECT_EQ(predefined_aruco_dictionary("DICT_7X7_1000")->opencv_index, 15);
+  EXPECT_EQ(predefined_aruco_dictionary("DICT_6X6_100")->markers, 100);
+  EXPECT_FALSE(predefined_aruco_dictionary("DICT_ARUCO_ORIGINAL").has_value());
+  EXPECT_FALSE(predefined_aruco_dictionary("DICT_4X5_50").has_value());
   const CalibrationBoard standard = CalibrationBoard::default_charuco();
   EXPECT_EQ(parse_calibration_board(format_calibration_board(standard), "default").dictionary, "DICT_4X4_100");
 }

@@ -1,7 +1,6 @@
 #include "oris/importer/formats/calibration_board_io.h"
 
 #include <cmath>
-#include <map>
 
 #include "oris/importer/core/atomic_file.h"
 #include "oris/importer/core/input_error.h"
@@ -13,13 +12,6 @@ namespace {
 
 constexpr const char* kBoardFormat = "oris.board";
 constexpr int kBoardVersion = 1;
-
-// OpenCV's predefined ArUco dictionaries (cv::aruco::PREDEFINED_DICTIONARY_NAME) and their sizes.
-const std::map<std::string, int> kCharucoDictionaries = {
-    {"DICT_4X4_50", 50},   {"DICT_4X4_100", 100}, {"DICT_4X4_250", 250}, {"DICT_4X4_1000", 1000},
-    {"DICT_5X5_50", 50},   {"DICT_5X5_100", 100}, {"DICT_5X5_250", 250}, {"DICT_5X5_1000", 1000},
-    {"DICT_6X6_50", 50},   {"DICT_6X6_100", 100}, {"DICT_6X6_250", 250}, {"DICT_6X6_1000", 1000},
-    {"DICT_7X7_50", 50},   {"DICT_7X7_100", 100}, {"DICT_7X7_250", 250}, {"DICT_7X7_1000", 1000}};
 
 // The board's own rules; `fail(field, expected)` reports against the file being read or written.
 template <typename Fail>
@@ -36,11 +28,12 @@ void check_board(const CalibrationBoard& b, Fail fail) {
     if (b.rows % 2 != 0)
       fail("squares", "expected an odd number of rows of squares (OpenCV's ChArUco layouts differ for even ones), got " +
                           std::to_string(b.rows + 1));
-    if (!kCharucoDictionaries.count(b.dictionary))
+    const std::optional<ArucoDictionary> dictionary = predefined_aruco_dictionary(b.dictionary);
+    if (!dictionary)
       fail("dictionary", "expected one of OpenCV's predefined ArUco dictionaries (DICT_4X4_50 ... DICT_7X7_1000), got \"" +
                              b.dictionary + "\"");
-    else if ((b.columns + 1) * (b.rows + 1) / 2 > kCharucoDictionaries.at(b.dictionary))
-      fail("dictionary", b.dictionary + " has " + std::to_string(kCharucoDictionaries.at(b.dictionary)) + " markers; the board needs " +
+    else if ((b.columns + 1) * (b.rows + 1) / 2 > dictionary->markers)
+      fail("dictionary", b.dictionary + " has " + std::to_string(dictionary->markers) + " markers; the board needs " +
                              std::to_string((b.columns + 1) * (b.rows + 1) / 2));
   }
   if (!(b.square_m > 0.0 && b.square_m <= 1.0))

@@ -13,12 +13,32 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace oris::importer {
 
 enum class BoardType { chessboard, charuco };
+
+// One of OpenCV's predefined ArUco dictionaries: its place in cv::aruco::PREDEFINED_DICTIONARY_NAME
+// (DICT_4X4_50 = 0, DICT_4X4_100, DICT_4X4_250, DICT_4X4_1000, DICT_5X5_50 = 4, ... DICT_7X7_1000 = 15)
+// and how many markers it has.
+struct ArucoDictionary {
+  int opencv_index = 0;
+  int markers = 0;
+};
+
+// The dictionary named "DICT_<n>X<n>_<count>" (n 4..7, count 50, 100, 250 or 1000); nullopt for another name.
+inline std::optional<ArucoDictionary> predefined_aruco_dictionary(const std::string& name) {
+  constexpr std::array<int, 4> kCounts = {50, 100, 250, 1000};
+  for (int n = 4; n <= 7; ++n)
+    for (int k = 0; k < 4; ++k)
+      if (name == "DICT_" + std::to_string(n) + "X" + std::to_string(n) + "_" + std::to_string(kCounts[size_t(k)]))
+        return ArucoDictionary{4 * (n - 4) + k, kCounts[size_t(k)]};
+  return std::nullopt;
+}
 
 struct CalibrationBoard {
   BoardType type = BoardType::chessboard;
