@@ -55,15 +55,23 @@ std::optional<Eigen::Vector2d> sensor_pixel(const Camera& c, const CameraFrame& 
   return Eigen::Vector2d(k.fx * d.x() + k.cx, k.fy * d.y() + k.cy);
 }
 
+// The middle of the board's squares, board coordinates (metres).
+Eigen::Vector3d board_centre(const CalibrationBoard& board) {
+  return Eigen::Vector3d(0.5 * (board.columns + 1) * board.square_m, 0.5 * (board.rows + 1) * board.square_m, 0);
+}
+
+// Whether the board's printed side faces the camera of frame f at `pose`, within 72 degrees.
+bool faces_camera(const CameraFrame& f, const CalibrationBoard& board, double unit_per_m, const BoardPose& pose) {
+  const Eigen::Vector3d centre = pose.rotation * (unit_per_m * board_centre(board)) + pose.translation;
+  const Eigen::Vector3d front = -pose.rotation.col(2);  // towards whoever sees the printed side
+  return front.dot((f.centre - centre).normalized()) >= std::cos(72 * kDegree);
+}
+
 // Whether camera c sees the whole printed board at `pose`, its front, at least `margin_px` inside.
 bool sees_whole_board(const Camera& c, const CalibrationBoard& board, double unit_per_m, const BoardPose& pose,
                       double margin_px) {
   const CameraFrame f = camera_frame(c);
-  const Eigen::Vector3d centre = pose.rotation * (unit_per_m * Eigen::Vector3d(0.5 * (board.columns + 1) * board.square_m,
-                                                                               0.5 * (board.rows + 1) * board.square_m, 0)) +
-                                 pose.translation;
-  const Eigen::Vector3d front = -pose.rotation.col(2);  // towards whoever sees the printed side
-  if (front.dot((f.centre - centre).normalized()) < std::cos(72 * kDegree)) return false;
+  if (!faces_camera(f, board, unit_per_m, pose)) return false;
   const BoardExtent e = board_extent(board);
   for (int i = 0; i <= 4; ++i)
     for (int j = 0; j <= 4; ++j) {
@@ -83,10 +91,7 @@ std::vector<Eigen::Vector2d> charuco_corners_seen(const Camera& c, const Calibra
                                                   const BoardPose& pose) {
   std::vector<Eigen::Vector2d> out;
   const CameraFrame f = camera_frame(c);
-  const Eigen::Vector3d centre = pose.rotation * (unit_per_m * Eigen::Vector3d(0.5 * (board.columns + 1) * board.square_m,
-                                                                               0.5 * (board.rows + 1) * board.square_m, 0)) +
-                                 pose.translation;
-  if ((-pose.rotation.col(2)).dot((f.centre - centre).normalized()) < std::cos(72 * kDegree)) return out;
+  if (!faces_camera(f, board, unit_per_m, pose)) return out;
   // The squares' corners (columns + 2) x (rows + 2), the outer ones included.
   const int nu = board.columns + 2, nv = board.rows + 2;
   std::vector<std::optional<Eigen::Vector2d>> grid(size_t(nu * nv));
@@ -112,11 +117,21 @@ std::vector<Eigen::Vector2d> charuco_corners_seen(const Camera& c, const Calibra
   return out;
 }
 
-// Whether camera c films a view of the board that calibrates: the whole board (a chessboard), or at least
-// 24 of a ChArUco board's corners.
-bool sees_board(const Camera& c, const CalibrationBoard& board, double unit_per_m, const BoardPose& pose) {
-  if (board.type == BoardType::chessboard) return sees_whole_board(c, board, unit_per_m, pose, 12.0);
-  return charuco_corners_seen(c, board, unit_per_m, pose).size() >= 24;
+// The pixels of the corners camera c finds in a view that calibrates, empty for one that does not: every
+// corner of a chessboard seen whole (12 px inside), the findable corners of a ChArUco board where there
+// are at least 24.
+std::vector<Eigen::Vector2d> calibrating_view(const Camera& c, const CalibrationBoard& board, double unit_per_m,
+                                              const BoardPose& pose) {
+  std::vector<Eigen::Vector2d> out;
+  if (board.type == BoardType::charuco) {
+    out = charuco_corners_seen(c, board, unit_per_m, pose);
+    if (out.size() < 24) out.clear();
+  } else if (sees_whole_board(c, board, unit_per_m, pose, 12.0)) {
+    const CameraFrame f = camera_frame(c);
+    for (const Eigen::Vector3d& b : board.corners(unit_per_m))
+      if (const auto px = sensor_pixel(c, f, pose.rotation * b + pose.translation)) out.push_back(*px);
+  }
+  return out;
 }
 
 Eigen::Matrix3d axis_angle(const Eigen::Vector3d& axis, double angle) {
@@ -137,8 +152,7 @@ BoardPose facing_pose(const CalibrationBoard& board, double unit_per_m, const Ei
   BoardPose pose;
   pose.rotation = base * axis_angle(Eigen::Vector3d(std::cos(azimuth), std::sin(azimuth), 0), tilt) *
                   axis_angle(Eigen::Vector3d::UnitZ(), roll);
-  const Eigen::Vector3d board_centre(0.5 * (board.columns + 1) * board.square_m, 0.5 * (board.rows + 1) * board.square_m, 0);
-  pose.translation = centre - pose.rotation * (unit_per_m * board_centre);
+  pose.translation = centre - pose.rotation * (unit_per_m * board_centre(board));
   return pose;
 }
 
@@ -183,7 +197,7 @@ std::vector<BoardPose> calibration_board_poses(const std::vector<Camera>& camera
                                      0.04 * (2 * random.uniform() - 1));
         const BoardPose candidate = facing_pose(board, unit_per_m, converge + unit_per_m * offset, helmet, right, random);
         found = std::all_of(cameras.begin(), cameras.end(),
-                            [&](const Camera& c) { return sees_board(c, board, unit_per_m, candidate); });
+                            [&](const Camera& c) { return !calibrating_view(c, board, unit_per_m, candidate).empty(); });
         if (found || attempt == 0) pose = candidate;
         continue;
       }
@@ -208,17 +222,12 @@ std::vector<BoardPose> calibration_board_poses(const std::vector<Camera>& camera
       const BoardPose candidate =
           facing_pose(board, unit_per_m, f.centre + distance * direction, f.centre, f.R.row(0).transpose(), random);
       if (attempt == 0) pose = candidate;
-      if (!sees_board(c, board, unit_per_m, candidate)) continue;
+      const std::vector<Eigen::Vector2d> seen = calibrating_view(c, board, unit_per_m, candidate);
+      if (seen.empty()) continue;
       const Eigen::Vector2d anchor(c.width * (gx == 0 ? 0.0 : gx == kCellsX - 1 ? 1.0 : (gx + 0.5) / kCellsX),
                                    c.height * (gy == 0 ? 0.0 : gy == kCellsY - 1 ? 1.0 : (gy + 0.5) / kCellsY));
       double nearest = std::numeric_limits<double>::infinity();
-      if (board.type == BoardType::charuco) {
-        for (const Eigen::Vector2d& px : charuco_corners_seen(c, board, unit_per_m, candidate)) nearest = std::min(nearest, (px - anchor).norm());
-      } else {
-        for (const Eigen::Vector3d& b : board.corners(unit_per_m))
-          if (const auto px = sensor_pixel(c, f, candidate.rotation * b + candidate.translation))
-            nearest = std::min(nearest, (*px - anchor).norm());
-      }
+      for (const Eigen::Vector2d& px : seen) nearest = std::min(nearest, (px - anchor).norm());
       if (nearest < best) {
         best = nearest;
         pose = candidate;
