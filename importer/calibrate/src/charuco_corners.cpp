@@ -21,9 +21,9 @@ std::optional<BoardCorners> find_charuco_corners(const cv::Mat& grey, const Cali
   parameters->perspectiveRemovePixelPerCell = 8;
   parameters->perspectiveRemoveIgnoredMarginPerCell = 0.25;
   parameters->adaptiveThreshWinSizeMax = 33;
-  std::vector<std::vector<cv::Point2f>> marker_corners, rejected;
+  std::vector<std::vector<cv::Point2f>> marker_corners;
   std::vector<int> marker_ids;
-  cv::aruco::detectMarkers(grey, cv_board->dictionary, marker_corners, marker_ids, parameters, rejected);
+  cv::aruco::detectMarkers(grey, cv_board->dictionary, marker_corners, marker_ids, parameters);
   if (marker_ids.size() < 2) return std::nullopt;
   std::vector<cv::Point2f> corners;
   std::vector<int> ids;
@@ -44,13 +44,12 @@ std::optional<BoardCorners> find_charuco_corners(const cv::Mat& grey, const Cali
   cv::Mat gx, gy;
   cv::Sobel(grey, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
   cv::Sobel(grey, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
-  // The local square size: the nearest other corner found.
   BoardCorners out;
-  std::vector<size_t> order(ids.size());
+  std::vector<size_t> order(ids.size());  // the corners by id
   std::iota(order.begin(), order.end(), size_t(0));
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return ids[a] < ids[b]; });
   for (size_t k : order) {
-    double spacing = 1e9;
+    double spacing = 1e9;  // the local square size: the nearest other corner found
     for (size_t j = 0; j < corners.size(); ++j)
       if (j != k) spacing = std::min(spacing, double(cv::norm(corners[j] - corners[k])));
     const int half = std::clamp(int(spacing / 3.0), 3, 12);

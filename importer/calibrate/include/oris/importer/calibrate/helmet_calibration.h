@@ -1,16 +1,16 @@
 // Calibrating a helmet from its calibration sequence (OpenCV): each camera's intrinsics and
 // Brown-Conrady distortion from every image where it finds the board (board_corners.h: a chessboard
 // whole, a ChArUco board's corners its markers name; calibrateCamera, then again without the images whose
-// reprojection RMS is over max(3 x the median, 0.3 px)), then every other camera's pose relative to the
-// first from the images both see at once, on the corners both find (stereoCalibrate, intrinsics fixed). The result is a helmet cameras file (spec/formats.md): space "helmet", the first camera's
-// frame, millimetres (unit_m 0.001). Pixels in oris's convention. docs/calibration.md has the math and
-// the measured accuracy.
+// reprojection RMS is over max(2 x the median, 0.1 px)), then every other camera's pose relative to the
+// first from the images both see at once, on the corners both find (stereoCalibrate, intrinsics fixed).
+// The result is a helmet cameras file (spec/formats.md): space "helmet", the first camera's frame,
+// millimetres (unit_m 0.001). Pixels in oris's convention. docs/calibration.md has the math and the
+// measured accuracy.
 //
 // Errors: InputError naming the camera's footage and the board file: fewer than kMinCalibrationViews
 // images where the board is found (a board file that disagrees with the images finds none), fewer than
-// kMinSharedViews images a camera shares with the first (with at least kMinCharucoCorners corners in
-// common). Not thread-safe per call; calls are
-// independent.
+// kMinSharedViews images a camera shares with the first (a ChArUco board's with at least
+// kMinCharucoCorners corners in common). Not thread-safe per call; calls are independent.
 #pragma once
 
 #include <Eigen/Core>
